@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(dcmstress VERSION 0.1.0 LANGUAGES CXX
+  DESCRIPTION "Headless stress-test suite for humanoid push and stumble recovery")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DCMSTRESS_BUILD_TESTS "Build the Catch2 tests" ON)
+option(DCMSTRESS_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+
+add_compile_options(-Wall -Wextra -Wshadow)
+
+# Every dependency is a Debian 12 package (scripts/install-deps.sh).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)   # double precision
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+include(cmake/dcmstress_helpers.cmake)
+
+# Layers, in dependency order; each lib's CMakeLists states what it may link.
+add_subdirectory(lib/common)
+add_subdirectory(lib/dcm)
+add_subdirectory(lib/model)
+add_subdirectory(lib/sim)
+add_subdirectory(lib/control)
+add_subdirectory(lib/campaign)
+add_subdirectory(apps/dcmstress)
+
+if(DCMSTRESS_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(DCMSTRESS_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

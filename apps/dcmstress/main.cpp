@@ -1,0 +1,39 @@
+/// @file
+/// dcmstress: the CLI. Thin: parses, calls the libraries, reports.
+/// Exit status: 0 success, 1 internal failure, 2 bad input (CLI, file, config).
+
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "dcmstress/input_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "dcmstress: a headless stress-test suite for humanoid push and stumble recovery.\n"
+      "Run 'dcmstress COMMAND --help' for the options of a command."};
+  app.set_version_flag("--version", std::string("dcmstress ") + DCMSTRESS_VERSION);
+  app.require_subcommand(1);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "dcmstress: " << e.what() << "\n(run with --help for the allowed options)\n";
+    return 2;
+  } catch (const dcmstress::InputError& e) {
+    std::cerr << "dcmstress: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "dcmstress: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,1 @@
+# Google Benchmark binaries (dcmstress_bench in cmake/dcmstress_helpers.cmake).

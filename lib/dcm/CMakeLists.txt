@@ -1,0 +1,1 @@
+# lib/dcm: see the layer table in README.md (targets are added with the code).

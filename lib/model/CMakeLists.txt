@@ -1,0 +1,1 @@
+# lib/model: see the layer table in README.md (targets are added with the code).

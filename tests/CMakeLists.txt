@@ -1,0 +1,9 @@
+add_library(dcmstress_catch_main STATIC catch_main.cpp)
+target_link_libraries(dcmstress_catch_main PUBLIC Catch2::Catch2)
+
+add_subdirectory(dcm)
+add_subdirectory(model)
+add_subdirectory(sim)
+add_subdirectory(control)
+add_subdirectory(campaign)
+add_subdirectory(apps)

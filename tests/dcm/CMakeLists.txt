@@ -1,0 +1,1 @@
+# Tests of dcm; one executable per unit (dcmstress_test in cmake/dcmstress_helpers.cmake).

@@ -1,0 +1,1 @@
+# Tests of sim; one executable per unit (dcmstress_test in cmake/dcmstress_helpers.cmake).
