@@ -1,1 +1,2 @@
-# Tests of control; one executable per unit (dcmstress_test in cmake/dcmstress_helpers.cmake).
+dcmstress_test(test_control_quintic SOURCES test_quintic.cpp LIBS dcmstress::control)
+dcmstress_test(test_control_swing_trajectory SOURCES test_swing_trajectory.cpp LIBS dcmstress::control)
