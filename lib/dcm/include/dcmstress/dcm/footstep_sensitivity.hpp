@@ -1,0 +1,34 @@
+#pragma once
+/// @file
+/// How the DCM reference moves with a footstep: f_step of the stepping
+/// strategy (seed paper section IV-C) and the footstep it adjusts.
+
+#include <cstddef>
+#include <optional>
+
+#include "dcmstress/dcm/phase.hpp"
+#include "dcmstress/dcm/timing.hpp"
+
+namespace dcmstress::dcm {
+
+/// Seed paper eq. (24): f_step(t) = gamma_SS(t) (1 - alpha_DS0)(1 - gamma_SS0 gamma_DS0),
+/// single support of a step inside the walk (the next step is not the last).
+double f_step_single_support(const PhaseCoefficients& c, double t) noexcept;
+
+/// Seed paper eq. (26): f_step(t) = gamma_DS(t) gamma_SS0 (1 - alpha_DS0)(1 - gamma_SS0 gamma_DS0),
+/// double support of a step inside the walk.
+double f_step_double_support(const PhaseCoefficients& c, double t) noexcept;
+
+/// The footstep the stepping strategy adjusts (section IV-C): p_{i+1} in the
+/// single support of step i, p_{i+2} in its double support; none in the
+/// final double support and the rest after it (n footsteps).
+std::optional<std::size_t> adjustable_footstep(std::size_t n_footsteps, const Phase& phase) noexcept;
+
+/// d xi_ref / d p_k at the phase, a scalar s with d xi_ref = s I d p_k
+/// (eqs. (23), (25)), exact for the start and end convention of phase.hpp:
+/// it equals eq. (24) or (26) inside the walk and accounts for the midpoint
+/// waypoints near its ends. O(n) scalar operations, no allocation.
+double dcm_footstep_sensitivity(const PhaseCoefficients& c, std::size_t n_footsteps, const Phase& phase,
+                                std::size_t k) noexcept;
+
+}  // namespace dcmstress::dcm
