@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 
+#include <Eigen/Geometry>
+
 
 namespace dcmstress::control {
 namespace {
