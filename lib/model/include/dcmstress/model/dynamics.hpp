@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// Gravity, the joint-space mass matrix and the centroidal momentum.
+/// Nothing here allocates.
+
+#include <Eigen/Core>
+
+#include "dcmstress/model/data.hpp"
+#include "dcmstress/model/model.hpp"
+
+namespace dcmstress::model {
+
+/// m/s^2, gravity acts along -z of W.
+inline constexpr double kGravity = 9.81;
+
+/// J, potential energy m g z_com, after center_of_mass.
+double potential_energy(const Model& model, const Data& data);
+
+/// data.g = dU/dq in the layout of v (the generalized forces that hold the
+/// robot against gravity: M vdot + h = tau with h = g at rest), after
+/// center_of_mass. Base: [0, 0, m g] and (p_com - p_base) x [0, 0, m g];
+/// joint j: a_j . ((c_j - o_j) x [0, 0, m_j g]) over the subtree it moves.
+void generalized_gravity(const Model& model, Data& data);
+
+/// data.M, the (6 + n) x (6 + n) mass matrix with kinetic energy v' M v / 2,
+/// after forward_kinematics. Composite rigid body algorithm (Featherstone,
+/// Rigid Body Dynamics Algorithms, 2008, sec. 6.2) with every spatial
+/// quantity expressed in W about the W origin, where composite inertias are
+/// plain sums: M_ij = S_i' I^c_max(i,j) S_j.
+void mass_matrix(const Model& model, Data& data);
+
+/// [linear momentum (kg m/s); angular momentum about the CoM (kg m^2/s)], in W,
+/// after forward_kinematics with v and center_of_mass.
+Vector6d centroidal_momentum(const Model& model, const Data& data);
+
+}  // namespace dcmstress::model

@@ -1,0 +1,33 @@
+#pragma once
+/// @file
+/// The nominal stance: the configuration the simulator and the controller
+/// start from.
+
+#include <Eigen/Core>
+
+#include "dcmstress/model/model.hpp"
+
+namespace dcmstress::model {
+
+/// What defines the nominal stance (robot.toml [stance] and [feet]).
+struct StanceSpec {
+  FrameId left_sole = 0;    ///< sole frame of the left foot (origin at the foot centre on the sole)
+  FrameId right_sole = 0;   ///< sole frame of the right foot
+  int left_knee = 0;        ///< joint index of the left knee
+  int right_knee = 0;       ///< joint index of the right knee
+  double knee_bend = 0.0;   ///< rad, both knee joints are held at this angle
+  double step_width = 0.0;  ///< m, lateral distance of the two sole frame origins
+};
+
+/// The configuration with: the base (root link) upright, both sole frames
+/// flat on z = 0 with their axes aligned with W and their origins at
+/// (0, +-step_width / 2, 0), both knees at knee_bend, every joint not on a leg
+/// at zero, and the CoM above x = 0 (the midpoint of the foot centres).
+/// Solves for the base position and the other leg joints by Newton's method
+/// on the sole poses and the CoM x, with the knees brought from 0 to
+/// knee_bend in steps (a homotopy) so that it starts from the straight robot.
+/// @throws dcmstress::InputError when no such configuration is found (e.g. the
+///   step width is out of reach).
+Eigen::VectorXd nominal_stance(const Model& model, const StanceSpec& spec);
+
+}  // namespace dcmstress::model

@@ -1,0 +1,60 @@
+#include <catch2/catch.hpp>
+
+#include "dcmstress/input_error.hpp"
+#include "dcmstress/model/center_of_mass.hpp"
+#include "dcmstress/model/kinematics.hpp"
+#include "dcmstress/model/stance.hpp"
+#include "toro_fixture.hpp"
+
+using namespace dcmstress::model;
+
+namespace {
+
+StanceSpec toro_stance(const Model& model, double knee_bend, double step_width) {
+  return StanceSpec{*model.find_frame("l_sole"), *model.find_frame("r_sole"), *model.find_joint("l_knee"),
+                    *model.find_joint("r_knee"), knee_bend, step_width};
+}
+
+}  // namespace
+
+TEST_CASE("the nominal stance puts both soles flat on z = 0 where the stance says") {
+  const Model model = test::load_toro();
+  const auto [knee_bend, step_width] = GENERATE(table<double, double>({{1.30, 0.226}, {0.6, 0.20}, {1.0, 0.26}}));
+  CAPTURE(knee_bend, step_width);
+  const StanceSpec spec = toro_stance(model, knee_bend, step_width);
+  const Eigen::VectorXd q = nominal_stance(model, spec);
+  Data data(model);
+  forward_kinematics(model, data, q);
+  center_of_mass(model, data);
+  const Eigen::Isometry3d X_W_lsole = frame_pose(model, data, spec.left_sole);
+  const Eigen::Isometry3d X_W_rsole = frame_pose(model, data, spec.right_sole);
+  CHECK(X_W_lsole.translation().isApprox(Eigen::Vector3d(0.0, 0.5 * step_width, 0.0), 1e-9));
+  CHECK(X_W_rsole.translation().isApprox(Eigen::Vector3d(0.0, -0.5 * step_width, 0.0), 1e-9));
+  CHECK(X_W_lsole.linear().isIdentity(1e-9));
+  CHECK(X_W_rsole.linear().isIdentity(1e-9));
+  CHECK(q[7 + spec.left_knee] == Approx(knee_bend));
+  CHECK(q[7 + spec.right_knee] == Approx(knee_bend));
+  CHECK(std::abs(data.p_W_com.x()) < 1e-9);
+  CHECK(base_pose(q).linear().isIdentity(1e-12));
+  for (int k = 0; k < model.n_joints(); ++k) {
+    CAPTURE(model.joint_names()[k], q[7 + k]);
+    CHECK(q[7 + k] >= model.joint_limits()[k].lower);
+    CHECK(q[7 + k] <= model.joint_limits()[k].upper);
+  }
+  const int waist = *model.find_joint("waist_yaw");
+  CHECK(q[7 + waist] == 0.0);
+}
+
+TEST_CASE("TORO's nominal stance of robot.toml puts the CoM at the DCM height") {
+  const Model model = test::load_toro();
+  const Eigen::VectorXd q = nominal_stance(model, toro_stance(model, 1.30, 0.226));
+  Data data(model);
+  forward_kinematics(model, data, q);
+  center_of_mass(model, data);
+  CHECK(data.p_W_com.z() == Approx(0.87).margin(0.005));
+}
+
+TEST_CASE("an unreachable stance is an InputError") {
+  const Model model = test::load_toro();
+  CHECK_THROWS_AS(nominal_stance(model, toro_stance(model, 0.3, 3.0)), dcmstress::InputError);
+}
