@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// Everything the walking controller is configured with; plain data with
+/// defaults and units. Loading it from robot.toml and campaign files lives in
+/// lib/campaign.
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "dcmstress/control/strategy.hpp"
+#include "dcmstress/control/swing_trajectory.hpp"
+#include "dcmstress/control/wrench_distribution.hpp"
+#include "dcmstress/dcm/convex_polygon.hpp"
+#include "dcmstress/dcm/step_limits.hpp"
+#include "dcmstress/dcm/timing.hpp"
+
+namespace dcmstress::control {
+
+/// Gains of the whole-body controller.
+struct Gains {
+  Eigen::Vector3d k_xi{3.0, 3.0, 3.0};  ///< 1/s, DCM tracking gain K_xi (seed paper eq. (10))
+  double swing_kp = 2000.0;             ///< N/m, swing-foot position stiffness
+  double swing_kd = 120.0;              ///< N s/m, swing-foot position damping
+  double swing_rot_kp = 200.0;          ///< N m/rad, swing-foot orientation stiffness
+  double swing_rot_kd = 20.0;           ///< N m s/rad
+  double swing_mass = 5.0;              ///< kg, feed-forward mass of the swing-foot acceleration
+  double torso_kp = 500.0;              ///< N m/rad, torso orientation stiffness
+  double torso_kd = 60.0;               ///< N m s/rad
+  double posture_kp = 50.0;             ///< N m/rad, joint PD of the joints off the legs
+  double posture_kd = 5.0;              ///< N m s/rad
+};
+
+/// Names of the model frames the controller works with.
+struct ControllerFrames {
+  std::string left_sole = "l_sole";   ///< sole frame: foot centre on the sole, foot axes
+  std::string right_sole = "r_sole";
+  std::string torso = "torso";        ///< frame whose orientation the torso task holds upright
+};
+
+/// Contact switching around lift-off and touchdown.
+struct ContactConfig {
+  double ramp_time = 0.03;           ///< s, a foot's load share ramps in/out over this time
+  double touchdown_force = 30.0;     ///< N, normal force above which a foot counts as landed
+};
+
+struct ControllerConfig {
+  dcm::Timing timing;                 ///< T_SS, T_DS, dz
+  Strategy strategy;
+  Gains gains;
+  dcm::ConvexPolygon foot_polygon = dcm::ConvexPolygon::rectangle(0.095, 0.0475);  ///< m, real sole, sole frame
+  dcm::ConvexPolygon virtual_foot = dcm::ConvexPolygon::rectangle(0.05, 0.03);     ///< m, V~ (seed paper VI)
+  dcm::StepLimits step_limits;
+  SwingConfig swing;
+  WrenchDistributionConfig wrench;
+  ContactConfig contact;
+  ControllerFrames frames;
+};
+
+}  // namespace dcmstress::control

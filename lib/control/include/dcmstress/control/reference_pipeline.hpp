@@ -1,0 +1,94 @@
+#pragma once
+/// @file
+/// The trajectory generator of the seed paper's Fig. 1, once per control tick:
+/// planned reference (II-A) -> push recovery (IV) -> swing-foot reference to
+/// the adjusted footstep -> stumble recovery (V) -> the reference the DCM
+/// controller tracks. It knows nothing of the robot model: it takes the
+/// measured DCM and sole positions and returns references.
+///
+/// Plan update on touchdown (the rule the paper leaves open): when the double
+/// support of step i begins, footstep i+1 is taken as landed. With stumble
+/// recovery on, it becomes the measured sole position; with it off, the
+/// position the swing foot was sent to (the adjusted footstep). Every later
+/// footstep moves by the same displacement (dcm::land_footstep), so the walk
+/// continues from where the foot is and a new DCM error, measured against
+/// the updated plan, can be absorbed by the next steps: several recovery
+/// steps can follow one another. With stumble recovery on this update is the
+/// jump version (eq. (27)) that eq. (28) has already reached at t = T_SS, so
+/// the reference stays continuous; with it off, the waypoint stays where the
+/// foot was meant to land, whatever the touchdown error (as in the paper's
+/// comparison).
+
+#include <array>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "dcmstress/control/controller_config.hpp"
+#include "dcmstress/control/side.hpp"
+#include "dcmstress/control/swing_trajectory.hpp"
+#include "dcmstress/dcm/footstep_plan.hpp"
+#include "dcmstress/dcm/phase.hpp"
+#include "dcmstress/dcm/reference_generator.hpp"
+#include "dcmstress/dcm/step_adjuster.hpp"
+
+namespace dcmstress::control {
+
+struct PipelineInput {
+  double t = 0.0;                                    ///< s, walk time (the plan's global time)
+  Eigen::Vector3d xi_W = Eigen::Vector3d::Zero();    ///< m, measured DCM
+  std::array<Eigen::Vector3d, 2> p_W_sole{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+                                                     ///< m, measured sole centres, left and right
+};
+
+/// A footstep taken as landed at the start of a double support.
+struct Touchdown {
+  std::size_t footstep = 0;
+  Eigen::Vector3d p_W_target = Eigen::Vector3d::Zero();  ///< m, where the swing foot was sent
+  Eigen::Vector3d p_W_landed = Eigen::Vector3d::Zero();  ///< m, measured sole centre
+};
+
+struct PipelineOutput {
+  dcm::Phase phase;
+  dcm::DcmReference planned;     ///< from the (touchdown-updated) plan
+  dcm::DcmReference reference;   ///< after push and stumble recovery: what the DCM law tracks
+  std::optional<dcm::StepAdjustment> adjustment;  ///< when the stepping strategy ran
+  bool swinging = false;         ///< single support: one foot follows `swing`
+  dcm::Side swing_side = dcm::Side::Left;
+  SwingReference swing;
+  Eigen::Vector3d p_W_swing_target = Eigen::Vector3d::Zero();  ///< m, the (adjusted) landing target
+  std::optional<Touchdown> touchdown;  ///< set on the tick a double support begins
+};
+
+class ReferencePipeline {
+ public:
+  /// plan: the footsteps (index convention of dcm/footstep_plan.hpp); its
+  /// capacity bounds every later update. @throws std::invalid_argument on an
+  /// invalid timing, foot polygon or limits, std::length_error on a plan of
+  /// fewer than 3 footsteps.
+  ReferencePipeline(const ControllerConfig& config, const dcm::FootstepPlan& plan);
+
+  /// One tick. Calls come with increasing t. Allocation-free.
+  const PipelineOutput& update(const PipelineInput& in);
+
+  const dcm::FootstepPlan& plan() const noexcept { return plan_; }
+  const dcm::ReferenceGenerator& planned_generator() const noexcept { return planned_; }
+  /// s, the walk time at which the robot rests at the end point.
+  double duration() const noexcept { return planned_.duration(); }
+
+ private:
+  bool stepping_active(const dcm::Phase& phase) const noexcept;
+  void on_phase_change(const dcm::Phase& phase, const PipelineInput& in);
+
+  Strategy strategy_;
+  dcm::Timing timing_;
+  dcm::FootstepPlan plan_;
+  dcm::ReferenceGenerator planned_;
+  dcm::ReferenceGenerator adapted_;
+  dcm::StepAdjuster adjuster_;
+  SwingTrajectory swing_;
+  std::optional<dcm::Phase> last_phase_;
+  PipelineOutput out_;
+};
+
+}  // namespace dcmstress::control

@@ -1,0 +1,75 @@
+#pragma once
+/// @file
+/// The walking controller: one object per episode that turns the measured
+/// state into joint torques every tick, through the seed paper's Fig. 1
+/// pipeline (reference_pipeline.hpp) and the whole-body controller
+/// (whole_body_controller.hpp).
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include "dcmstress/control/contact_schedule.hpp"
+#include "dcmstress/control/controller_config.hpp"
+#include "dcmstress/control/reference_pipeline.hpp"
+#include "dcmstress/control/whole_body_controller.hpp"
+#include "dcmstress/dcm/footstep_plan.hpp"
+#include "dcmstress/model/data.hpp"
+#include "dcmstress/model/model.hpp"
+
+namespace dcmstress::control {
+
+/// What one tick measured and decided, for logs and metrics.
+struct TickLog {
+  double t = 0.0;                                        ///< s, walk time
+  dcm::Phase phase;
+  Eigen::Vector3d p_W_com = Eigen::Vector3d::Zero();     ///< m
+  Eigen::Vector3d xi_W = Eigen::Vector3d::Zero();        ///< m, measured DCM
+  Eigen::Vector3d xi_W_plan = Eigen::Vector3d::Zero();   ///< m, planned DCM
+  Eigen::Vector3d xi_W_ref = Eigen::Vector3d::Zero();    ///< m, reference DCM (after push/stumble recovery)
+  Eigen::Vector3d v_W_ref = Eigen::Vector3d::Zero();     ///< m, reference VRP
+  Eigen::Vector3d v_W_cmd = Eigen::Vector3d::Zero();     ///< m, commanded VRP (eq. (10))
+  std::array<Eigen::Vector3d, 2> p_W_sole{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< m
+  std::array<Eigen::Vector3d, 2> f_W_foot{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< N, commanded
+  Eigen::Vector2d dp = Eigen::Vector2d::Zero();          ///< m, footstep adjustment after clamping
+  bool cmp_saturated = false;
+};
+
+class WalkingController {
+ public:
+  /// q_nominal: the nominal stance (7 + n), held by the posture task.
+  /// @throws std::invalid_argument / std::length_error on an invalid config or plan.
+  WalkingController(const model::Model& model, const ControllerConfig& config, const dcm::FootstepPlan& plan,
+                    const Eigen::VectorXd& q_nominal);
+
+  /// One control tick at walk time t (the plan's time; < 0 before the walk):
+  /// q (7 + n), v (6 + n), normal_force of the left and right foot, N.
+  /// Returns the joint torques (n). Allocation-free.
+  const Eigen::VectorXd& tick(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                              const std::array<double, 2>& normal_force);
+
+  const TickLog& log() const noexcept { return log_; }
+  const PipelineOutput& pipeline_output() const noexcept { return *out_; }
+  const ReferencePipeline& pipeline() const noexcept { return pipeline_; }
+  double mass() const noexcept { return mass_; }
+
+ private:
+  const model::Model& model_;
+  ControllerConfig config_;
+  double b_;
+  double mass_;
+  model::Data data_;
+  ReferencePipeline pipeline_;
+  ContactSchedule contacts_;
+  WholeBodyController wbc_;
+  MeasuredFrames frames_;
+  const PipelineOutput* out_ = nullptr;
+  TickLog log_;
+};
+
+/// rad, the torso heading of the phase: the stance foot's yaw in single
+/// support, turning linearly from one stance foot to the next in double
+/// support (the midpoints of both feet before and after the walk).
+double heading_at(const dcm::FootstepPlan& plan, const dcm::Phase& phase, const dcm::Timing& timing) noexcept;
+
+}  // namespace dcmstress::control

@@ -1,0 +1,79 @@
+#include "dcmstress/control/walking_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "dcmstress/dcm/tracking.hpp"
+#include "dcmstress/model/center_of_mass.hpp"
+#include "dcmstress/model/update.hpp"
+
+namespace dcmstress::control {
+namespace {
+
+double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+/// Yaw halfway between two yaws, on the circle.
+double mid_yaw(double a, double b) { return a + 0.5 * wrap(b - a); }
+
+}  // namespace
+
+double heading_at(const dcm::FootstepPlan& plan, const dcm::Phase& phase, const dcm::Timing& timing) noexcept {
+  const std::size_t i = phase.step, n = plan.size();
+  if (phase.support == dcm::Support::Single) return plan[i].yaw;
+  const double from = i == 0 ? mid_yaw(plan[0].yaw, plan[1].yaw) : plan[i].yaw;
+  const double to = i + 2 >= n ? mid_yaw(plan[n - 2].yaw, plan[n - 1].yaw) : plan[i + 1].yaw;
+  const double s = std::clamp(phase.t / timing.t_ds, 0.0, 1.0);
+  return from + s * wrap(to - from);
+}
+
+WalkingController::WalkingController(const model::Model& model, const ControllerConfig& config,
+                                     const dcm::FootstepPlan& plan, const Eigen::VectorXd& q_nominal)
+    : model_(model),
+      config_(config),
+      b_(std::sqrt(config.timing.dz / dcm::kGravity)),
+      mass_(model.total_mass()),
+      data_(model),
+      pipeline_(config, plan),
+      contacts_(config.contact, config.timing),
+      wbc_(model, config, q_nominal) {}
+
+const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                               const std::array<double, 2>& normal_force) {
+  model::update(model_, data_, q, v);
+  wbc_.measure(data_, frames_);
+  const Eigen::Vector3d p_W_com = data_.p_W_com;
+  const Eigen::Vector3d xi_W = p_W_com + b_ * model::com_velocity(model_, data_);
+
+  PipelineInput in;
+  in.t = t;
+  in.xi_W = xi_W;
+  for (int i = 0; i < 2; ++i) in.p_W_sole[i] = frames_.X_W_sole[i].translation();
+  out_ = &pipeline_.update(in);
+
+  const Eigen::Vector3d v_W_cmd = dcm::dcm_tracking_vrp(out_->reference, xi_W, config_.gains.k_xi, b_);
+  WholeBodyTask task;
+  task.F_W = dcm::desired_contact_force(p_W_com, v_W_cmd, mass_, b_);
+  task.heading = heading_at(pipeline_.plan(), out_->phase, config_.timing);
+  task.contacts = contacts_.update(out_->phase, pipeline_.plan(), normal_force);
+  task.swing = out_->swing;
+  const Eigen::VectorXd& tau = wbc_.compute(data_, q, v, frames_, task);
+
+  log_.t = t;
+  log_.phase = out_->phase;
+  log_.p_W_com = p_W_com;
+  log_.xi_W = xi_W;
+  log_.xi_W_plan = out_->planned.xi_W;
+  log_.xi_W_ref = out_->reference.xi_W;
+  log_.v_W_ref = out_->reference.v_W;
+  log_.v_W_cmd = v_W_cmd;
+  log_.p_W_sole = in.p_W_sole;
+  for (int i = 0; i < 2; ++i) log_.f_W_foot[i] = wbc_.wrenches().feet[i].f_W;
+  log_.dp = out_->adjustment && out_->adjustment->adjusted_footstep
+                ? Eigen::Vector2d((out_->adjustment->p_W_adjusted - out_->adjustment->p_W_nominal).head<2>())
+                : Eigen::Vector2d::Zero();
+  log_.cmp_saturated = wbc_.wrenches().cmp_saturated;
+  return tau;
+}
+
+}  // namespace dcmstress::control
