@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/LU>
+
 #include "dcmstress/dcm/footstep_plan.hpp"
 
 namespace dcmstress::dcm {
