@@ -1,0 +1,96 @@
+// The per-tick calls of lib/model allocate nothing. This executable compiles
+// the lib/model sources itself with EIGEN_RUNTIME_NO_MALLOC and assertions on
+// (tests/model/CMakeLists.txt), so any Eigen heap allocation aborts, and it
+// replaces the global operator new with a counting one for the rest.
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <random>
+
+#include <catch2/catch.hpp>
+
+#include "dcmstress/model/center_of_mass.hpp"
+#include "dcmstress/model/configuration.hpp"
+#include "dcmstress/model/dynamics.hpp"
+#include "dcmstress/model/kinematics.hpp"
+#include "dcmstress/model/update.hpp"
+#include "toro_fixture.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) {
+    return p;
+  }
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return ::operator new(size); }
+void* operator new(std::size_t size, std::align_val_t alignment) {
+  ++g_allocations;
+  const auto a = static_cast<std::size_t>(alignment);
+  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) {
+    return p;
+  }
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t alignment) { return ::operator new(size, alignment); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+using namespace dcmstress::model;
+
+TEST_CASE("a control tick of the model allocates nothing") {
+  const Model model = test::load_toro();
+  Data data(model);
+  std::mt19937 rng(10);
+  const Eigen::VectorXd q = test::random_configuration(model, rng);
+  const Eigen::VectorXd v = test::random_velocity(model, rng);
+  Eigen::VectorXd q_next(model.nq());
+  Eigen::MatrixXd J_sole(6, model.nv());
+  Eigen::MatrixXd J_com(3, model.nv());
+  const FrameId l_sole = *model.find_frame("l_sole");
+  const FrameId torso = *model.find_frame("torso");
+  double sink = 0.0;
+
+  const long before = g_allocations.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  update(model, data, q, v);
+  frame_jacobian(model, data, l_sole, J_sole);
+  com_jacobian(model, data, J_com);
+  sink += frame_pose(model, data, torso).translation().z();
+  sink += frame_velocity(model, data, l_sole).norm();
+  sink += com_velocity(model, data).norm();
+  sink += centroidal_momentum(model, data).norm();
+  sink += potential_energy(model, data);
+  mass_matrix(model, data);
+  integrate(model, q, v, 1e-3, q_next);
+  Eigen::internal::set_is_malloc_allowed(true);
+  const long during = g_allocations.load() - before;
+
+  CHECK(during == 0);
+  CHECK(std::isfinite(sink));
+  CHECK(data.M(0, 0) == Approx(model.total_mass()));
+}
+
+TEST_CASE("the allocation guards are live in this executable") {
+  const long before = g_allocations.load();
+  auto* probe = new int(3);
+  CHECK(g_allocations.load() == before + 1);
+  delete probe;
+#ifndef EIGEN_RUNTIME_NO_MALLOC
+  FAIL("EIGEN_RUNTIME_NO_MALLOC is not defined");
+#endif
+#ifdef NDEBUG
+  FAIL("assertions are off, so Eigen's malloc guard would not fire");
+#endif
+}
