@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// Plain configuration of the Bullet simulation (defaults in SI units).
+
+#include <Eigen/Core>
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace dcmstress::sim {
+
+/// Contact and joint-limit solver of the Featherstone world.
+enum class ContactSolver {
+  kSequentialImpulse,  ///< btMultiBodyConstraintSolver (projected Gauss-Seidel)
+  kMlcpDantzig,        ///< btMultiBodyMLCPConstraintSolver with btDantzigSolver
+};
+
+/// When an episode counts as fallen; checked after every step.
+struct FallConfig {
+  double pelvis_min_height = 0.5;  // m; the pelvis origin below this height is a fall (-inf disables)
+  double com_max_distance_to_support = 0.15;  // m; horizontal CoM distance outside the support
+                                              // polygon of the feet in contact (+inf disables)
+};
+
+struct SimConfig {
+  double dt = 1e-3;             // s; one step(), torques held over it
+  int substeps = 1;             // Bullet steps of dt / substeps per step()
+  ContactSolver solver = ContactSolver::kMlcpDantzig;
+  int solver_iterations = 10;   // iterations of the sequential-impulse solver (also the MLCP fallback)
+  double global_cfm = 1e-9;     // constraint force mixing; the MLCP needs >= 1e-9 (bullet-notes pitfall 10)
+  double foot_friction = 0.9;   // Coulomb coefficient foot-ground (the ground's own coefficient is 1)
+  double link_friction = 0.5;   // Coulomb coefficient of every other link against the ground
+  std::vector<std::string> foot_links = {"l_foot", "r_foot"};  // each with exactly one box collision
+  bool foot_foot_collision = false;  // let the feet collide with each other (no other self-collision)
+  Eigen::Vector3d gravity_W = Eigen::Vector3d(0.0, 0.0, -9.81);  // m/s^2
+  FallConfig fall;
+};
+
+}  // namespace dcmstress::sim

@@ -1,0 +1,160 @@
+#include "bullet_world.hpp"
+
+#include "bullet_convert.hpp"
+
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
+#include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
+
+namespace dcmstress::sim {
+namespace {
+
+// Collision groups: robot links meet only the ground; feet meet the ground and,
+// when configured, each other.
+constexpr int kGroundGroup = 1 << 10;
+constexpr int kLinkGroup = 1 << 11;
+constexpr int kFootGroup = 1 << 12;
+
+constexpr double kShapeMargin = 0.002;        // m; boxes and cylinders keep their outer size
+constexpr double kGroundHalfSize = 100.0;     // m; the ground is a box with its top face at z = 0
+constexpr double kGroundHalfThickness = 0.5;  // m
+
+btCollisionShape* make_primitive(const CollisionPrimitive& p, std::vector<std::unique_ptr<btCollisionShape>>& shapes) {
+  std::unique_ptr<btConvexInternalShape> shape;
+  switch (p.kind) {
+    case CollisionPrimitive::Kind::kBox:
+      shape = std::make_unique<btBoxShape>(to_bt(Eigen::Vector3d(0.5 * p.size)));
+      break;
+    case CollisionPrimitive::Kind::kCylinder:
+      shape = std::make_unique<btCylinderShapeZ>(btVector3(p.size.x(), p.size.x(), 0.5 * p.size.y()));
+      break;
+    case CollisionPrimitive::Kind::kSphere:
+      shape = std::make_unique<btSphereShape>(p.size.x());
+      break;
+  }
+  if (p.kind != CollisionPrimitive::Kind::kSphere) shape->setMargin(kShapeMargin);
+  shapes.push_back(std::move(shape));
+  return shapes.back().get();
+}
+
+/// The segment's primitives in one compound, placed relative to its CoM frame.
+btCollisionShape* make_segment_shape(const Segment& s, std::vector<std::unique_ptr<btCollisionShape>>& shapes) {
+  auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false,
+                                                    static_cast<int>(s.shapes.size()));
+  for (const CollisionPrimitive& p : s.shapes) {
+    compound->addChildShape(to_bt(s.X_segment_com.inverse() * p.X_segment_shape), make_primitive(p, shapes));
+  }
+  shapes.push_back(std::move(compound));
+  return shapes.back().get();
+}
+
+std::unique_ptr<btMultiBody> make_multibody(const RobotDescription& robot, const SimConfig& config) {
+  const Segment& base = robot.segments.front();
+  const int num_links = static_cast<int>(robot.segments.size()) - 1;
+  auto body = std::make_unique<btMultiBody>(num_links, base.mass, to_bt(base.principal_inertia),
+                                            /*fixedBase=*/false, /*canSleep=*/false);
+  for (int link = 0; link < num_links; ++link) {
+    const Segment& s = robot.segments[link + 1];
+    const Segment& parent = robot.segments[s.parent];
+    // Bullet's link frames are the principal CoM frames (bullet-notes pitfall 8).
+    const Eigen::Isometry3d X_pcom_joint = parent.X_segment_com.inverse() * s.X_parent_joint;
+    const Eigen::Isometry3d X_pcom_com = X_pcom_joint * s.X_segment_com;
+    const Eigen::Matrix3d& R_com_S = s.X_segment_com.linear().transpose();
+    const Eigen::Quaterniond rot_parent_to_this(Eigen::Matrix3d(X_pcom_com.linear().transpose()));
+    body->setupRevolute(link, s.mass, to_bt(s.principal_inertia), s.parent - 1, to_bt(rot_parent_to_this.normalized()),
+                        to_bt(Eigen::Vector3d(R_com_S * s.axis)), to_bt(Eigen::Vector3d(X_pcom_joint.translation())),
+                        to_bt(Eigen::Vector3d(R_com_S * s.X_segment_com.translation())),
+                        /*disableParentCollision=*/true);
+  }
+  body->finalizeMultiDof();
+  body->setLinearDamping(0.0);
+  body->setAngularDamping(0.0);
+  body->setHasSelfCollision(config.foot_foot_collision);
+  return body;
+}
+
+}  // namespace
+
+BulletWorld::BulletWorld() = default;
+BulletWorld::~BulletWorld() = default;
+
+std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const SimConfig& config,
+                                         const std::vector<bool>& is_foot) {
+  auto w = std::make_unique<BulletWorld>();
+  w->collision_config = std::make_unique<btDefaultCollisionConfiguration>();
+  w->dispatcher = std::make_unique<btCollisionDispatcher>(w->collision_config.get());
+  w->broadphase = std::make_unique<btDbvtBroadphase>();
+  if (config.solver == ContactSolver::kMlcpDantzig) {
+    w->mlcp = std::make_unique<btDantzigSolver>();
+    w->solver = std::make_unique<btMultiBodyMLCPConstraintSolver>(w->mlcp.get());
+  } else {
+    w->solver = std::make_unique<btMultiBodyConstraintSolver>();
+  }
+  w->world = std::make_unique<btMultiBodyDynamicsWorld>(w->dispatcher.get(), w->broadphase.get(), w->solver.get(),
+                                                        w->collision_config.get());
+  w->world->setGravity(to_bt(config.gravity_W));
+  w->world->getSolverInfo().m_numIterations = config.solver_iterations;
+  w->world->getSolverInfo().m_globalCfm = config.global_cfm;
+  // One robot: solve everything as one group, so constraints on links
+  // without colliders are never left out of an island.
+  w->world->getSimulationIslandManager()->setSplitIslands(false);
+
+  w->shapes.push_back(std::make_unique<btBoxShape>(btVector3(kGroundHalfSize, kGroundHalfSize, kGroundHalfThickness)));
+  w->ground = std::make_unique<btCollisionObject>();
+  w->ground->setCollisionShape(w->shapes.back().get());
+  w->ground->setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0.0, 0.0, -kGroundHalfThickness)));
+  w->ground->setFriction(1.0);
+  w->ground->setRestitution(0.0);
+  w->ground->setRollingFriction(0.0);
+  w->ground->setSpinningFriction(0.0);
+  w->world->addCollisionObject(w->ground.get(), kGroundGroup, kLinkGroup | kFootGroup);
+
+  w->body = make_multibody(robot, config);
+  w->world->addMultiBody(w->body.get());
+
+  w->colliders.resize(robot.segments.size());
+  for (std::size_t s = 0; s < robot.segments.size(); ++s) {
+    if (robot.segments[s].shapes.empty()) continue;
+    const int link = static_cast<int>(s) - 1;
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(w->body.get(), link);
+    collider->setCollisionShape(make_segment_shape(robot.segments[s], w->shapes));
+    collider->setFriction(is_foot[s] ? config.foot_friction : config.link_friction);
+    collider->setRestitution(0.0);
+    collider->setRollingFriction(0.0);
+    collider->setSpinningFriction(0.0);
+    collider->setActivationState(DISABLE_DEACTIVATION);
+    const int group = is_foot[s] ? kFootGroup : kLinkGroup;
+    const int mask = kGroundGroup | (is_foot[s] && config.foot_foot_collision ? kFootGroup : 0);
+    w->world->addCollisionObject(collider.get(), group, mask);
+    if (link < 0) {
+      w->body->setBaseCollider(collider.get());
+    } else {
+      w->body->getLink(link).m_collider = collider.get();
+    }
+    w->colliders[s] = std::move(collider);
+  }
+
+  for (std::size_t s = 1; s < robot.segments.size(); ++s) {
+    const Segment& segment = robot.segments[s];
+    if (!segment.limited) continue;
+    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(w->body.get(), static_cast<int>(s) - 1,
+                                                                   segment.lower, segment.upper);
+    w->world->addMultiBodyConstraint(limit.get());
+    w->limits.push_back(std::move(limit));
+  }
+  return w;
+}
+
+}  // namespace dcmstress::sim

@@ -1,0 +1,51 @@
+#pragma once
+// One Bullet Featherstone world holding the robot and the ground; built fresh
+// for every episode (a reused world is not deterministic in Bullet 3.24).
+
+#include "robot_description.hpp"
+
+#include "dcmstress/sim/sim_config.hpp"
+
+#include <memory>
+#include <vector>
+
+class btBroadphaseInterface;
+class btCollisionDispatcher;
+class btCollisionObject;
+class btCollisionShape;
+class btDefaultCollisionConfiguration;
+class btMLCPSolverInterface;
+class btMultiBody;
+class btMultiBodyConstraint;
+class btMultiBodyConstraintSolver;
+class btMultiBodyDynamicsWorld;
+class btMultiBodyLinkCollider;
+
+namespace dcmstress::sim {
+
+struct BulletWorld {
+  BulletWorld();
+  ~BulletWorld();
+  BulletWorld(const BulletWorld&) = delete;
+  BulletWorld& operator=(const BulletWorld&) = delete;
+
+  // Declaration order is destruction order reversed: the world goes first.
+  std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btBroadphaseInterface> broadphase;
+  std::unique_ptr<btMLCPSolverInterface> mlcp;  // only for ContactSolver::kMlcpDantzig
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::unique_ptr<btCollisionObject> ground;
+  std::unique_ptr<btMultiBody> body;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per segment; null without shapes
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> limits;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+};
+
+/// `is_foot[s]` marks the segments that are feet (collision groups: feet meet
+/// the ground and, if configured, each other; other links meet only the ground).
+std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const SimConfig& config,
+                                         const std::vector<bool>& is_foot);
+
+}  // namespace dcmstress::sim
