@@ -26,6 +26,8 @@ namespace {
 constexpr int kGroundGroup = 1 << 10;
 constexpr int kLinkGroup = 1 << 11;
 constexpr int kFootGroup = 1 << 12;
+constexpr int kInertGroup = 1 << 13;  // colliders of bodies without collision shapes: they meet nothing
+constexpr double kInertRadius = 1e-3;  // m
 
 constexpr double kShapeMargin = 0.002;        // m; boxes and cylinders keep their outer size
 constexpr double kGroundHalfSize = 100.0;     // m; the ground is a box with its top face at z = 0
@@ -64,7 +66,7 @@ std::unique_ptr<btMultiBody> make_multibody(const RobotDescription& robot, const
   const Segment& base = robot.segments.front();
   const int num_links = static_cast<int>(robot.segments.size()) - 1;
   auto body = std::make_unique<btMultiBody>(num_links, base.mass, to_bt(base.principal_inertia),
-                                            /*fixedBase=*/false, /*canSleep=*/false);
+                                            config.fixed_base, /*canSleep=*/false);
   for (int link = 0; link < num_links; ++link) {
     const Segment& s = robot.segments[link + 1];
     const Segment& parent = robot.segments[s.parent];
@@ -107,9 +109,10 @@ std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const Si
   w->world->setGravity(to_bt(config.gravity_W));
   w->world->getSolverInfo().m_numIterations = config.solver_iterations;
   w->world->getSolverInfo().m_globalCfm = config.global_cfm;
-  // One robot: solve everything as one group, so constraints on links
-  // without colliders are never left out of an island.
-  w->world->getSimulationIslandManager()->setSplitIslands(false);
+  // Islands stay split: Bullet 3.24 drops every btMultiBodyConstraint when
+  // they are not (btMultiBodyInplaceSolverIslandCallback passes the count of
+  // the other constraints), and finds a constraint's island through the
+  // colliders of its link, so every segment gets a collider (an inert one without shapes).
 
   w->shapes.push_back(std::make_unique<btBoxShape>(btVector3(kGroundHalfSize, kGroundHalfSize, kGroundHalfThickness)));
   w->ground = std::make_unique<btCollisionObject>();
@@ -126,17 +129,22 @@ std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const Si
 
   w->colliders.resize(robot.segments.size());
   for (std::size_t s = 0; s < robot.segments.size(); ++s) {
-    if (robot.segments[s].shapes.empty()) continue;
     const int link = static_cast<int>(s) - 1;
     auto collider = std::make_unique<btMultiBodyLinkCollider>(w->body.get(), link);
-    collider->setCollisionShape(make_segment_shape(robot.segments[s], w->shapes));
+    const bool inert = robot.segments[s].shapes.empty();
+    if (inert) {
+      w->shapes.push_back(std::make_unique<btSphereShape>(kInertRadius));
+      collider->setCollisionShape(w->shapes.back().get());
+    } else {
+      collider->setCollisionShape(make_segment_shape(robot.segments[s], w->shapes));
+    }
     collider->setFriction(is_foot[s] ? config.foot_friction : config.link_friction);
     collider->setRestitution(0.0);
     collider->setRollingFriction(0.0);
     collider->setSpinningFriction(0.0);
     collider->setActivationState(DISABLE_DEACTIVATION);
-    const int group = is_foot[s] ? kFootGroup : kLinkGroup;
-    const int mask = kGroundGroup | (is_foot[s] && config.foot_foot_collision ? kFootGroup : 0);
+    const int group = inert ? kInertGroup : is_foot[s] ? kFootGroup : kLinkGroup;
+    const int mask = inert ? 0 : kGroundGroup | (is_foot[s] && config.foot_foot_collision ? kFootGroup : 0);
     w->world->addCollisionObject(collider.get(), group, mask);
     if (link < 0) {
       w->body->setBaseCollider(collider.get());

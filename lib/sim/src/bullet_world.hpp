@@ -38,7 +38,7 @@ struct BulletWorld {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::unique_ptr<btCollisionObject> ground;
   std::unique_ptr<btMultiBody> body;
-  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per segment; null without shapes
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // one per segment
   std::vector<std::unique_ptr<btMultiBodyConstraint>> limits;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 };

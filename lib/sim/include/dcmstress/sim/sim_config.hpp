@@ -33,6 +33,7 @@ struct SimConfig {
   double link_friction = 0.5;   // Coulomb coefficient of every other link against the ground
   std::vector<std::string> foot_links = {"l_foot", "r_foot"};  // each with exactly one box collision
   bool foot_foot_collision = false;  // let the feet collide with each other (no other self-collision)
+  bool fixed_base = false;           // pin the base in place (cross-validation tests)
   Eigen::Vector3d gravity_W = Eigen::Vector3d(0.0, 0.0, -9.81);  // m/s^2
   FallConfig fall;
 };

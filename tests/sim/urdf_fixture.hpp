@@ -1,0 +1,50 @@
+#pragma once
+// Test helpers: URDF files of the test robots (paths relative to the source
+// root, ctest's working directory).
+
+#include "dcmstress/input_error.hpp"
+
+#include <catch2/catch.hpp>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace dcmstress::sim::test {
+
+inline constexpr const char* kMiniBiped = "tests/sim/data/mini_biped.urdf";
+inline constexpr const char* kToro = "robots/toro/toro.urdf";
+
+inline urdf::ModelInterfaceSharedPtr load_urdf(const std::string& path) {
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
+  REQUIRE(model);
+  return model;
+}
+
+inline urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml) {
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  REQUIRE(model);
+  return model;
+}
+
+/// Identity base orientation at `p_W_base`, all joints and velocities zero.
+inline Eigen::VectorXd standing_q(int num_joints, const Eigen::Vector3d& p_W_base) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(7 + num_joints);
+  q.head<3>() = p_W_base;
+  q[6] = 1.0;
+  return q;
+}
+
+/// The message of the InputError that `f` throws, or a note that it threw none.
+template <class F>
+std::string input_error_message(F&& f) {
+  try {
+    f();
+  } catch (const dcmstress::InputError& e) {
+    return e.what();
+  }
+  return "(no InputError thrown)";
+}
+
+}  // namespace dcmstress::sim::test
