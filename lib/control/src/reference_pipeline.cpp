@@ -29,6 +29,7 @@ ReferencePipeline::ReferencePipeline(const ControllerConfig& config, const dcm::
 }
 
 bool ReferencePipeline::stepping_active(const dcm::Phase& phase) const noexcept {
+  if (phase.t < 0.0) return false;  // standing before the walk
   switch (strategy_.stepping) {
     case Stepping::Off: return false;
     case Stepping::SingleSupportOnly: return phase.support == dcm::Support::Single;

@@ -6,6 +6,7 @@
 
 #include "dcmstress/dcm/tracking.hpp"
 #include "dcmstress/model/center_of_mass.hpp"
+#include "dcmstress/model/dynamics.hpp"
 #include "dcmstress/model/update.hpp"
 
 namespace dcmstress::control {
@@ -41,6 +42,7 @@ WalkingController::WalkingController(const model::Model& model, const Controller
 const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                                const std::array<double, 2>& normal_force) {
   model::update(model_, data_, q, v);
+  model::mass_matrix(model_, data_);
   wbc_.measure(data_, frames_);
   const Eigen::Vector3d p_W_com = data_.p_W_com;
   const Eigen::Vector3d xi_W = p_W_com + b_ * model::com_velocity(model_, data_);

@@ -1,6 +1,9 @@
 #include "dcmstress/control/whole_body_controller.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+
+#include <Eigen/Cholesky>
 #include <string>
 
 #include "dcmstress/model/center_of_mass.hpp"
@@ -40,10 +43,20 @@ WholeBodyController::WholeBodyController(const model::Model& model, const Contro
       J_(6, model.nv()),
       tau_(model.n_joints()) {
   if (q_posture.size() != model.nq()) throw std::invalid_argument("controller: q_posture must have size nq");
-  for (model::FrameId sole : sole_) {
-    for (model::BodyId b = model.frames()[sole].body; b != 0; b = model.bodies()[b].parent)
-      posture_mask_[static_cast<Eigen::Index>(b) - 1] = 0.0;
+  for (int foot = 0; foot < 2; ++foot) {
+    int first = model.n_joints(), last = -1;
+    for (model::BodyId b = model.frames()[sole_[foot]].body; b != 0; b = model.bodies()[b].parent) {
+      const int k = static_cast<int>(b) - 1;
+      posture_mask_[k] = 0.0;
+      first = std::min(first, k);
+      last = std::max(last, k);
+      ++leg_size_[foot];
+    }
+    if (leg_size_[foot] == 0 || last - first + 1 != leg_size_[foot])
+      throw std::invalid_argument("controller: the joints of a leg must be contiguous in the joint order");
+    leg_first_[foot] = first;
   }
+  qdd_leg_.resize(std::max(leg_size_[0], leg_size_[1]));
   for (int k = 0; k < model.n_joints(); ++k) effort_limit_[k] = model.joint_limits()[k].effort;
 }
 
@@ -65,15 +78,25 @@ void WholeBodyController::add_contact_wrench(const model::Data& data, model::Fra
 
 void WholeBodyController::add_swing_task(const model::Data& data, int foot, const MeasuredFrames& frames,
                                          const SwingReference& ref) {
+  constexpr double kDamping = 1e-3;  // damped least squares, away from singular legs
+  const double kp = gains_.swing_frequency * gains_.swing_frequency, kd = 2.0 * gains_.swing_frequency;
   const Eigen::Vector3d p = frames.X_W_sole[foot].translation();
   const Eigen::Vector3d v = frames.V_W_sole[foot].head<3>();
   const Eigen::Vector3d w = frames.V_W_sole[foot].tail<3>();
-  model::Vector6d wrench;
-  wrench.head<3>() = gains_.swing_kp * (ref.p_W - p) + gains_.swing_kd * (ref.v_W - v) + gains_.swing_mass * ref.a_W;
   const Eigen::Vector3d e_R = orientation_error(yaw_matrix(ref.yaw), frames.X_W_sole[foot].linear());
-  wrench.tail<3>() = gains_.swing_rot_kp * e_R + gains_.swing_rot_kd * (Eigen::Vector3d(0, 0, ref.yaw_rate) - w);
+  model::Vector6d a_W;
+  a_W.head<3>() = ref.a_W + kp * (ref.p_W - p) + kd * (ref.v_W - v);
+  a_W.tail<3>() = Eigen::Vector3d(0, 0, ref.yaw_acc) + kp * e_R + kd * (Eigen::Vector3d(0, 0, ref.yaw_rate) - w);
+
   model::frame_jacobian(model_, data, sole_[foot], J_);
-  tau_.noalias() += J_.rightCols(model_.n_joints()).transpose() * wrench;
+  const int first = leg_first_[foot], size = leg_size_[foot];
+  const auto J_leg = J_.middleCols(6 + first, size);
+  model::Matrix6d A = J_leg * J_leg.transpose();
+  A.diagonal().array() += kDamping;
+  const model::Vector6d x = A.llt().solve(a_W);
+  auto qdd = qdd_leg_.head(size);
+  qdd.noalias() = J_leg.transpose() * x;
+  tau_.segment(first, size).noalias() += data.M.block(6 + first, 6 + first, size, size) * qdd;
 }
 
 const Eigen::VectorXd& WholeBodyController::compute(const model::Data& data, const Eigen::VectorXd& q,
@@ -99,8 +122,9 @@ const Eigen::VectorXd& WholeBodyController::compute(const model::Data& data, con
     if (task.contacts.swing_task[i]) add_swing_task(data, i, frames, task.swing);
   }
 
-  tau_.array() += posture_mask_.array() *
-                  (gains_.posture_kp * (q_posture_.tail(n) - q.tail(n)) - gains_.posture_kd * v.tail(n)).array();
+  const double w = gains_.posture_frequency;
+  tau_.array() += posture_mask_.array() * data.M.diagonal().tail(n).array() *
+                  (w * w * (q_posture_.tail(n) - q.tail(n)) - 2.0 * w * v.tail(n)).array();
   tau_ = tau_.cwiseMax(-effort_limit_).cwiseMin(effort_limit_);
   return tau_;
 }

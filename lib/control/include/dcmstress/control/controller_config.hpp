@@ -20,15 +20,13 @@ namespace dcmstress::control {
 /// Gains of the whole-body controller.
 struct Gains {
   Eigen::Vector3d k_xi{3.0, 3.0, 3.0};  ///< 1/s, DCM tracking gain K_xi (seed paper eq. (10))
-  double swing_kp = 2000.0;             ///< N/m, swing-foot position stiffness
-  double swing_kd = 120.0;              ///< N s/m, swing-foot position damping
-  double swing_rot_kp = 200.0;          ///< N m/rad, swing-foot orientation stiffness
-  double swing_rot_kd = 20.0;           ///< N m s/rad
-  double swing_mass = 5.0;              ///< kg, feed-forward mass of the swing-foot acceleration
+  double swing_frequency = 30.0;        ///< rad/s, natural frequency of the swing-foot error
+                                        ///< (position and orientation), critically damped
   double torso_kp = 500.0;              ///< N m/rad, torso orientation stiffness
   double torso_kd = 60.0;               ///< N m s/rad
-  double posture_kp = 50.0;             ///< N m/rad, joint PD of the joints off the legs
-  double posture_kd = 5.0;              ///< N m s/rad
+  double posture_frequency = 15.0;      ///< rad/s, natural frequency of the joint posture PD
+                                        ///< (joints off the legs), critically damped; each
+                                        ///< joint's gains scale with its inertia M_jj
 };
 
 /// Names of the model frames the controller works with.

@@ -6,6 +6,9 @@
 /// controller tracks. It knows nothing of the robot model: it takes the
 /// measured DCM and sole positions and returns references.
 ///
+/// The stepping strategy runs from the start of the walk (t >= 0) on; while
+/// the robot stands before it, only the ankle strategy acts.
+///
 /// Plan update on touchdown (the rule the paper leaves open): when the double
 /// support of step i begins, footstep i+1 is taken as landed. With stumble
 /// recovery on, it becomes the measured sole position; with it off, the

@@ -3,11 +3,18 @@
 /// Whole-body torque control on lib/model: a Jacobian-transpose momentum
 /// controller in the shape of shared/design/controller.md.
 ///
-///   tau = g_j(q) - sum_feet J_sole,j^T w_foot          (contact wrenches)
-///       + J_swing,j^T (K_p e + K_d edot + m_ff a_ref)   (swing-foot task)
-///       + K_q (q_nom - q) - D_q qdot                    (posture, joints off the legs)
+///   tau = g_j(q) - sum_feet J_sole,j^T w_foot              (contact wrenches)
+///       + M_ll J_l^+ (a_ref + K_p e + K_d edot)            (swing-foot task)
+///       + diag(M_jj) (w^2 (q_nom - q) - 2 w qdot)           (posture, joints off the legs)
 /// clamped to the URDF effort limits. w_foot is the wrench distribution of the
 /// desired CoM force (DCM law) and the torso moment over the loaded feet.
+/// The swing foot is driven by inverse dynamics of its own leg: the desired
+/// sole acceleration is mapped to leg joint accelerations through the
+/// damped least-squares inverse J_l^+ of the leg's block of the sole
+/// Jacobian and to torques through the leg's block M_ll of the mass matrix
+/// (base motion and velocity products neglected). Gains given as natural
+/// frequencies act the same on every joint and foot, however light: a PD in
+/// torque units on a light distal joint is unstable at 1 kHz.
 
 #include <array>
 
@@ -69,6 +76,9 @@ class WholeBodyController {
   model::FrameId torso_;
   Eigen::VectorXd q_posture_;
   Eigen::VectorXd posture_mask_;  ///< 1 for joints off the legs, 0 on a leg (size n)
+  std::array<int, 2> leg_first_{0, 0};  ///< first joint index of each leg
+  std::array<int, 2> leg_size_{0, 0};   ///< joints of each leg (contiguous in the joint order)
+  Eigen::VectorXd qdd_leg_;       ///< rad/s^2 workspace
   Eigen::VectorXd effort_limit_;  ///< N m (size n)
   Eigen::MatrixXd J_;             ///< 6 x (6 + n) workspace
   Eigen::VectorXd tau_;           ///< N m (size n)
