@@ -1,5 +1,9 @@
 add_executable(dcmstress
   main.cpp
+  gait_options.cpp
+  cmd_plan.cpp
+  cmd_step_adjust.cpp
 )
 target_compile_definitions(dcmstress PRIVATE DCMSTRESS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(dcmstress PRIVATE dcmstress::common CLI11::CLI11)
+target_link_libraries(dcmstress PRIVATE dcmstress::common dcmstress::campaign dcmstress::dcm CLI11::CLI11
+  nlohmann_json::nlohmann_json)

@@ -7,4 +7,9 @@
 
 namespace dcmstress::app {
 
+/// `plan`: the planned DCM/VRP reference of a footstep file as CSV.
+void add_plan_command(CLI::App& app);
+/// `step-adjust`: one push recovery solve as JSON.
+void add_step_adjust_command(CLI::App& app);
+
 }  // namespace dcmstress::app

@@ -1,1 +1,2 @@
 # Tests of campaign; one executable per unit (dcmstress_test in cmake/dcmstress_helpers.cmake).
+dcmstress_test(test_campaign_footstep_csv SOURCES test_footstep_csv.cpp LIBS dcmstress::campaign LABELS unit)

@@ -18,7 +18,8 @@
 ///                             SS on footstep i for T_SS, then DS from w_i to w_{i+1};
 ///   t >= T_DS + (n-2)(T_SS + T_DS)  rest: the DCM stands at w_{n-1}, reported as
 ///                             the final DS (step n-2) with local time t >= T_DS.
-/// A phase boundary belongs to the phase that starts there.
+/// A phase boundary belongs to the phase that starts there (times up to 1e-9 s
+/// below a boundary count as the boundary, against rounding of sample times).
 
 #include <cstddef>
 
