@@ -1,0 +1,98 @@
+#pragma once
+// TORO for the lib/sim tests and benchmarks: lib/model with the sole frames
+// and the nominal stance of robots/toro/robot.toml, and the joint-space
+// standing controller (PD about the stance plus lib/model's gravity torques).
+
+#include "dcmstress/model/data.hpp"
+#include "dcmstress/model/dynamics.hpp"
+#include "dcmstress/model/kinematics.hpp"
+#include "dcmstress/model/model.hpp"
+#include "dcmstress/model/stance.hpp"
+#include "dcmstress/model/update.hpp"
+#include "dcmstress/model/urdf_loader.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+namespace dcmstress::sim::test {
+
+inline constexpr double kToroKneeBend = 1.25;    // rad, robot.toml [stance] knee_bend
+inline constexpr double kToroStepWidth = 0.226;  // m, robot.toml [stance] step_width
+
+/// TORO with sole frames (robot.toml [feet] sole_offset) named l_sole, r_sole.
+inline model::Model load_toro_model() {
+  Eigen::Isometry3d X_foot_sole = Eigen::Isometry3d::Identity();
+  X_foot_sole.translation() = Eigen::Vector3d(0.04, 0.0, -0.08);
+  const std::array<model::FrameSpec, 2> soles{model::FrameSpec{"l_sole", "l_foot", X_foot_sole},
+                                              model::FrameSpec{"r_sole", "r_foot", X_foot_sole}};
+  return model::build_model("robots/toro/toro.urdf", soles);
+}
+
+/// Both soles flat on the ground, knees bent, CoM above the feet midpoint.
+inline Eigen::VectorXd toro_nominal_stance(const model::Model& model) {
+  const model::StanceSpec spec{*model.find_frame("l_sole"), *model.find_frame("r_sole"),
+                               *model.find_joint("l_knee"), *model.find_joint("r_knee"), kToroKneeBend,
+                               kToroStepWidth};
+  return model::nominal_stance(model, spec);
+}
+
+/// Joint-space standing control about q_ref for a robot on both soles:
+/// tau = g_j(q) - sum_feet J_sole,j^T [0, 0, m g / 2, 0, 0, 0] + kp (q_ref - q) - kd qdot,
+/// the first two terms lib/model's gravity torques with the weight shared
+/// by the soles. Legs get `leg_kp`; every other joint kp = (omega^2) M_jj
+/// (its own inertia at q_ref); kd = 2 sqrt(kp M_jj), capped at M_jj / dt so
+/// that the explicit damping of light distal links stays stable.
+class StandingController {
+ public:
+  StandingController(const model::Model& model, Eigen::VectorXd q_ref, double dt, double leg_kp = 1500.0,
+                     double omega = 20.0)
+      : model_(model),
+        data_(model),
+        q_ref_(std::move(q_ref)),
+        left_sole_(*model.find_frame("l_sole")),
+        right_sole_(*model.find_frame("r_sole")),
+        J_(6, model.nv()) {
+    const int n = model.n_joints();
+    model::forward_kinematics(model_, data_, q_ref_);
+    model::mass_matrix(model_, data_);
+    kp_.resize(n);
+    kd_.resize(n);
+    for (int j = 0; j < n; ++j) {
+      const std::string& name = model.joint_names()[j];
+      const bool leg = name.rfind("l_", 0) == 0 || name.rfind("r_", 0) == 0 ? name.find("arm") == std::string::npos
+                                                                            : false;
+      const double inertia = data_.M(6 + j, 6 + j);
+      kp_[j] = leg ? leg_kp : omega * omega * inertia;
+      kd_[j] = std::min(2.0 * std::sqrt(kp_[j] * inertia), inertia / dt);
+    }
+  }
+
+  Eigen::VectorXd torques(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+    model::update(model_, data_, q, v);
+    const int n = model_.n_joints();
+    Eigen::VectorXd tau = data_.g.tail(n) + kp_.cwiseProduct(q_ref_.tail(n) - q.tail(n)) - kd_.cwiseProduct(v.tail(n));
+    const Eigen::Vector3d half_weight(0.0, 0.0, 0.5 * model_.total_mass() * model::kGravity);
+    for (const model::FrameId sole : {left_sole_, right_sole_}) {
+      model::frame_jacobian(model_, data_, sole, J_);
+      tau -= J_.topRightCorner(3, n).transpose() * half_weight;
+    }
+    return tau;
+  }
+
+ private:
+  const model::Model& model_;
+  model::Data data_;
+  Eigen::VectorXd q_ref_;
+  model::FrameId left_sole_;
+  model::FrameId right_sole_;
+  Eigen::MatrixXd J_;
+  Eigen::VectorXd kp_;  // Nm/rad
+  Eigen::VectorXd kd_;  // Nm s/rad
+};
+
+}  // namespace dcmstress::sim::test
