@@ -7,4 +7,7 @@
 
 namespace dcmstress::app {
 
+/// `dcmstress robot info|check DIR` (cmd_robot.cpp).
+void add_robot_command(CLI::App& app);
+
 }  // namespace dcmstress::app

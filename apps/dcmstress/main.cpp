@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
       "Run 'dcmstress COMMAND --help' for the options of a command."};
   app.set_version_flag("--version", std::string("dcmstress ") + DCMSTRESS_VERSION);
   app.require_subcommand(1);
+  dcmstress::app::add_robot_command(app);
 
   try {
     app.parse(argc, argv);

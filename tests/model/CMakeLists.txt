@@ -15,3 +15,12 @@ dcmstress_test(test_model_no_allocation SOURCES test_no_allocation.cpp ${model_s
 target_include_directories(test_model_no_allocation PRIVATE ${model_dir}/include)
 target_compile_definitions(test_model_no_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(test_model_no_allocation PRIVATE -UNDEBUG)
+
+# Every URDF under robots/ parses with urdfdom's own check_urdf (liburdfdom-tools).
+find_program(CHECK_URDF check_urdf REQUIRED)
+file(GLOB robot_urdfs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*/*.urdf)
+foreach(urdf IN LISTS robot_urdfs)
+  get_filename_component(robot_name ${urdf} NAME_WE)
+  add_test(NAME check_urdf_${robot_name} COMMAND ${CHECK_URDF} ${urdf})
+  set_tests_properties(check_urdf_${robot_name} PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "[Ee]rror")
+endforeach()

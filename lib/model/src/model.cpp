@@ -4,6 +4,8 @@
 #include <cassert>
 #include <utility>
 
+#include "dcmstress/input_error.hpp"
+
 namespace dcmstress::model {
 
 Model::Model(std::string name, std::vector<Body> bodies, std::vector<JointLimits> limits,
@@ -38,6 +40,22 @@ std::optional<int> Model::find_joint(std::string_view name) const {
     return std::nullopt;
   }
   return static_cast<int>(it - joint_names_.begin());
+}
+
+Model add_frames(const Model& model, std::span<const FrameSpec> frames, const std::string& source) {
+  std::vector<Frame> all = model.frames();
+  for (const FrameSpec& spec : frames) {
+    const auto link = std::find_if(all.begin(), all.end(), [&](const Frame& f) { return f.name == spec.link; });
+    if (link == all.end()) {
+      throw InputError(source + ": frame '" + spec.name + "' is attached to link '" + spec.link +
+                       "', which the robot does not have");
+    }
+    if (std::any_of(all.begin(), all.end(), [&](const Frame& f) { return f.name == spec.name; })) {
+      throw InputError(source + ": frame name '" + spec.name + "' is already taken by a link or frame");
+    }
+    all.push_back({spec.name, link->body, link->X_body_frame * spec.X_link_frame});
+  }
+  return Model(model.name(), model.bodies(), model.joint_limits(), std::move(all));
 }
 
 }  // namespace dcmstress::model

@@ -222,20 +222,8 @@ Model build(const urdf::ModelInterfaceSharedPtr& urdf, const std::string& urdf_e
   if (!(mass > 0.0)) {
     throw InputError(source + ": no link has an <inertial> mass (the total mass must be > 0)");
   }
-  for (const FrameSpec& spec : frames) {
-    const auto it = std::find_if(tree.frames_.begin(), tree.frames_.end(),
-                                 [&](const Frame& f) { return f.name == spec.link; });
-    if (it == tree.frames_.end()) {
-      throw InputError(source + ": frame '" + spec.name + "' is attached to link '" + spec.link +
-                       "', which the URDF does not have");
-    }
-    if (std::any_of(tree.frames_.begin(), tree.frames_.end(),
-                    [&](const Frame& f) { return f.name == spec.name; })) {
-      throw InputError(source + ": frame name '" + spec.name + "' is already taken by a link or frame");
-    }
-    tree.frames_.push_back({spec.name, it->body, it->X_body_frame * spec.X_link_frame});
-  }
-  return Model(urdf->getName(), std::move(tree.bodies_), std::move(tree.limits_), std::move(tree.frames_));
+  const Model model(urdf->getName(), std::move(tree.bodies_), std::move(tree.limits_), std::move(tree.frames_));
+  return frames.empty() ? model : add_frames(model, frames, source);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -115,5 +116,11 @@ class Model {
   std::vector<Frame> frames_;
   std::vector<std::string> joint_names_;
 };
+
+/// A copy of `model` with the operational frames added; `source` names the
+/// file the frames come from in error messages.
+/// @throws dcmstress::InputError when a frame names a link the model does not
+///   have or reuses the name of a link or frame.
+Model add_frames(const Model& model, std::span<const FrameSpec> frames, const std::string& source);
 
 }  // namespace dcmstress::model

@@ -1,0 +1,93 @@
+#pragma once
+/// @file
+/// A robot folder (robots/<name>/): the URDF plus robot.toml, which says what
+/// the URDF cannot (feet, stance, step limits, default gains, simulation
+/// settings). Adding a robot is adding a folder. Schema and units:
+/// robots/toro/robot.toml.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace dcmstress::campaign {
+
+/// One foot: its URDF link and its sole frame (origin at the foot centre on
+/// the sole, axes of the foot link).
+struct FootConfig {
+  std::string link;                                      ///< URDF link of the foot
+  Eigen::Vector3d sole_offset = Eigen::Vector3d::Zero(); ///< m, sole frame origin in the foot link frame
+  std::vector<Eigen::Vector2d> polygon;                  ///< m, real foot polygon in the sole frame, convex, counter-clockwise
+};
+
+struct FeetConfig {
+  FootConfig left;
+  FootConfig right;
+  /// m, length (x) and width (y) of the stepping strategy's virtual foot,
+  /// a rectangle centred on the sole frame origin.
+  Eigen::Vector2d virtual_foot = Eigen::Vector2d(0.10, 0.06);
+};
+
+struct StanceConfig {
+  double knee_bend = 1.30;      ///< rad, knee angle of both legs in the nominal stance
+  double com_height = 0.87;     ///< m, dz: the constant CoM height of the DCM, above the ground
+  double step_width = 0.226;    ///< m, lateral distance of the foot centres
+  std::string left_knee = "l_knee";   ///< URDF joint held at knee_bend
+  std::string right_knee = "r_knee";  ///< URDF joint held at knee_bend
+};
+
+/// Kinematic limits of the adjusted step, in the stance foot's sole frame.
+struct StepLimits {
+  double x = 0.20;                  ///< m, +- around the nominal step
+  double y = 0.15;                  ///< m, +- around the nominal step
+  double min_foot_distance = 0.18;  ///< m, least lateral distance of the foot centres
+};
+
+/// Default gains of the walking controller.
+struct ControllerGains {
+  double k_xi = 3.0;            ///< 1/s, DCM tracking gain (seed paper eq. 10)
+  double swing_kp = 2000.0;     ///< N/m, swing foot position stiffness
+  double swing_kd = 120.0;      ///< N s/m, swing foot position damping
+  double swing_rot_kp = 200.0;  ///< N m/rad, swing foot orientation stiffness
+  double swing_rot_kd = 20.0;   ///< N m s/rad, swing foot orientation damping
+  double torso_kp = 500.0;      ///< N m/rad, torso orientation stiffness
+  double torso_kd = 60.0;       ///< N m s/rad, torso orientation damping
+  double posture_kp = 50.0;     ///< N m/rad, joint posture stiffness
+  double posture_kd = 5.0;      ///< N m s/rad, joint posture damping
+};
+
+/// What the simulator needs beyond the URDF.
+struct SimConfig {
+  double foot_friction = 0.9;               ///< 1, Coulomb coefficient of the soles
+  double ground_friction = 0.9;             ///< 1, Coulomb coefficient of the ground
+  bool foot_foot_collision = true;          ///< whether the feet collide with each other
+  double fall_pelvis_min_height = 0.60;     ///< m, fallen below this pelvis origin height
+  double fall_com_support_distance = 0.30;  ///< m, fallen when the CoM's ground projection is this far from the support polygon
+};
+
+struct RobotConfig {
+  std::filesystem::path folder;  ///< the robot folder
+  std::filesystem::path file;    ///< its robot.toml
+  std::string name;              ///< display name
+  std::filesystem::path urdf;    ///< the URDF, resolved relative to the folder
+  FeetConfig feet;
+  StanceConfig stance;
+  StepLimits step_limits;
+  ControllerGains controller;
+  SimConfig sim;
+};
+
+/// Reads `robot_folder`/robot.toml.
+/// @throws dcmstress::InputError naming the file, the line and the key for a
+///   missing folder or file, a TOML syntax error, an unknown key (with the
+///   nearest valid one), a missing key, a wrong type, a value out of range, a
+///   foot polygon that is not convex and counter-clockwise around the sole
+///   origin, or a URDF file that does not exist.
+RobotConfig load_robot_config(const std::filesystem::path& robot_folder);
+
+/// The same from TOML text; `file` names it in messages, `folder` resolves the URDF.
+RobotConfig parse_robot_config(const std::string& toml_text, const std::filesystem::path& file,
+                               const std::filesystem::path& folder);
+
+}  // namespace dcmstress::campaign
