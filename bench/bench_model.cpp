@@ -91,4 +91,15 @@ void BM_MassMatrix(benchmark::State& state) {
 }
 BENCHMARK(BM_MassMatrix);
 
+void BM_NonlinearEffects(benchmark::State& state) {
+  MeasuredState s;
+  forward_kinematics(s.model, s.data, s.q, s.v);
+  for (auto _ : state) {
+    nonlinear_effects(s.model, s.data);
+    benchmark::DoNotOptimize(s.data.h.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_NonlinearEffects);
+
 }  // namespace

@@ -6,6 +6,7 @@ add_library(dcmstress_model
   src/configuration.cpp
   src/data.cpp
   src/gravity.cpp
+  src/inverse_dynamics.cpp
   src/kinematics.cpp
   src/mass_matrix.cpp
   src/model.cpp

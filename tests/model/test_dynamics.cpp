@@ -109,3 +109,103 @@ TEST_CASE("the centroidal momentum agrees with the sum over the bodies") {
     CHECK((h_W.head<3>() - model.total_mass() * com_velocity(model, data)).cwiseAbs().maxCoeff() < 1e-12);
   }
 }
+
+TEST_CASE("inverse dynamics is M vdot + h, and h is g at rest") {
+  const Model model = test::load_toro();
+  Data data(model);
+  std::mt19937 rng(11);
+  for (int sample = 0; sample < 20; ++sample) {
+    const Eigen::VectorXd q = test::random_configuration(model, rng);
+    const Eigen::VectorXd v = test::random_velocity(model, rng);
+    const Eigen::VectorXd vdot = test::random_velocity(model, rng);
+    forward_kinematics(model, data, q, Eigen::VectorXd::Zero(model.nv()));
+    center_of_mass(model, data);
+    generalized_gravity(model, data);
+    nonlinear_effects(model, data);
+    CHECK((data.h - data.g).cwiseAbs().maxCoeff() < 1e-9);
+    forward_kinematics(model, data, q, v);
+    mass_matrix(model, data);
+    nonlinear_effects(model, data);
+    inverse_dynamics(model, data, vdot);
+    CHECK((data.tau - (data.M * vdot + data.h)).cwiseAbs().maxCoeff() < 1e-9);
+  }
+}
+
+TEST_CASE("the velocity terms of h do no work beyond the change of the kinetic energy") {
+  // With vdot = 0 along q(t) = q (+) v t: dT/dt = v' (h - g) = v' Mdot v / 2.
+  const Model model = test::load_toro();
+  Data data(model);
+  Data data_fd(model);
+  std::mt19937 rng(12);
+  constexpr double eps = 1e-6;
+  for (int sample = 0; sample < 20; ++sample) {
+    const Eigen::VectorXd q = test::random_configuration(model, rng);
+    const Eigen::VectorXd v = test::random_velocity(model, rng);
+    forward_kinematics(model, data, q, v);
+    center_of_mass(model, data);
+    generalized_gravity(model, data);
+    nonlinear_effects(model, data);
+    forward_kinematics(model, data_fd, test::displaced(model, q, v, eps));
+    mass_matrix(model, data_fd);
+    const double T_plus = 0.5 * v.dot(data_fd.M * v);
+    forward_kinematics(model, data_fd, test::displaced(model, q, v, -eps));
+    mass_matrix(model, data_fd);
+    const double T_minus = 0.5 * v.dot(data_fd.M * v);
+    CHECK(v.dot(data.h - data.g) == Approx((T_plus - T_minus) / (2.0 * eps)).epsilon(1e-6).margin(1e-6));
+  }
+}
+
+TEST_CASE("the base rows of h are the rate of change of the linear momentum plus m g") {
+  const Model model = test::load_toro();
+  Data data(model);
+  Data data_fd(model);
+  Eigen::MatrixXd J_com(3, model.nv());
+  std::mt19937 rng(13);
+  constexpr double eps = 1e-6;
+  for (int sample = 0; sample < 20; ++sample) {
+    const Eigen::VectorXd q = test::random_configuration(model, rng);
+    const Eigen::VectorXd v = test::random_velocity(model, rng);
+    forward_kinematics(model, data, q, v);
+    nonlinear_effects(model, data);
+    const auto com_velocity_at = [&](double t) {
+      forward_kinematics(model, data_fd, test::displaced(model, q, v, t));
+      center_of_mass(model, data_fd);
+      com_jacobian(model, data_fd, J_com);
+      return (J_com * v).eval();
+    };
+    const Eigen::Vector3d a_com = (com_velocity_at(eps) - com_velocity_at(-eps)) / (2.0 * eps);
+    const Eigen::Vector3d expected = model.total_mass() * (a_com + Eigen::Vector3d(0.0, 0.0, kGravity));
+    CHECK((data.h.head<3>() - expected).cwiseAbs().maxCoeff() < 1e-5);
+  }
+}
+
+TEST_CASE("frame_acceleration is J vdot + Jdot v") {
+  const Model model = test::load_toro();
+  Data data(model);
+  Data data_fd(model);
+  Eigen::MatrixXd J(6, model.nv());
+  std::mt19937 rng(14);
+  constexpr double eps = 1e-6;
+  double worst = 0.0;
+  for (int sample = 0; sample < 20; ++sample) {
+    const Eigen::VectorXd q = test::random_configuration(model, rng);
+    const Eigen::VectorXd v = test::random_velocity(model, rng);
+    const Eigen::VectorXd vdot = test::random_velocity(model, rng);
+    forward_kinematics(model, data, q, v);
+    inverse_dynamics(model, data, vdot);
+    for (FrameId frame = 0; frame < model.frames().size(); ++frame) {
+      const auto velocity_at = [&](double t) {
+        forward_kinematics(model, data_fd, test::displaced(model, q, v, t));
+        frame_jacobian(model, data_fd, frame, J);
+        return (J * v).eval();
+      };
+      forward_kinematics(model, data_fd, q);
+      frame_jacobian(model, data_fd, frame, J);
+      const Vector6d J_vdot = J * vdot;
+      const Vector6d Jdot_v = (velocity_at(eps) - velocity_at(-eps)) / (2.0 * eps);
+      const Vector6d expected = J_vdot + Jdot_v;
+      worst = std::max(worst, (frame_acceleration(model, data, frame) - expected).cwiseAbs().maxCoeff());
+    }
+  }
+  CHECK(worst < 1e-6);
+}

@@ -73,6 +73,9 @@ TEST_CASE("a control tick of the model allocates nothing") {
   sink += centroidal_momentum(model, data).norm();
   sink += potential_energy(model, data);
   mass_matrix(model, data);
+  nonlinear_effects(model, data);
+  sink += frame_acceleration(model, data, l_sole).norm();
+  inverse_dynamics(model, data, v);
   integrate(model, q, v, 1e-3, q_next);
   Eigen::internal::set_is_malloc_allowed(true);
   const long during = g_allocations.load() - before;
