@@ -57,6 +57,8 @@ Eigen::VectorXd nominal_stance(const Model& model, const StanceSpec& spec) {
                      model.joint_names()[spec.right_knee] + "' are not on the legs of their sole frames");
   }
   free_joints.insert(free_joints.end(), right.begin(), right.end());
+  std::sort(free_joints.begin(), free_joints.end());
+  free_joints.erase(std::unique(free_joints.begin(), free_joints.end()), free_joints.end());  // joints both legs share
   std::erase_if(free_joints, [&](int j) { return j == spec.left_knee || j == spec.right_knee; });
 
   Data data(model);

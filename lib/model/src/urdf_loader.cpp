@@ -222,8 +222,11 @@ Model build(const urdf::ModelInterfaceSharedPtr& urdf, const std::string& urdf_e
   if (!(mass > 0.0)) {
     throw InputError(source + ": no link has an <inertial> mass (the total mass must be > 0)");
   }
-  const Model model(urdf->getName(), std::move(tree.bodies_), std::move(tree.limits_), std::move(tree.frames_));
-  return frames.empty() ? model : add_frames(model, frames, source);
+  Model model(urdf->getName(), std::move(tree.bodies_), std::move(tree.limits_), std::move(tree.frames_));
+  if (frames.empty()) {
+    return model;
+  }
+  return add_frames(model, frames, source);
 }
 
 }  // namespace
