@@ -2,6 +2,7 @@ add_executable(dcmstress
   main.cpp
   gait_options.cpp
   cmd_plan.cpp
+  cmd_robot.cpp
   cmd_step_adjust.cpp
 )
 target_compile_definitions(dcmstress PRIVATE DCMSTRESS_VERSION="${PROJECT_VERSION}")

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   dcmstress::app::add_plan_command(app);
   dcmstress::app::add_step_adjust_command(app);
+  dcmstress::app::add_robot_command(app);
 
   try {
     app.parse(argc, argv);

@@ -1,8 +1,13 @@
-# lib/campaign: parsing of user files (CSV, TOML), episodes, campaigns, results.
-# Other units append their sources with target_sources(dcmstress_campaign PRIVATE ...).
+# lib/campaign: parsing of user files (CSV, TOML), robot folders, episodes,
+# campaigns, results. May use every library below apps.
 add_library(dcmstress_campaign STATIC
   src/footstep_csv.cpp
+  src/robot_config.cpp
+  src/robot_model.cpp
+  src/strict_toml_table.cpp
 )
 target_include_directories(dcmstress_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dcmstress_campaign PUBLIC dcmstress::common dcmstress::dcm)
+target_link_libraries(dcmstress_campaign
+  PUBLIC dcmstress::common dcmstress::dcm dcmstress::model Eigen3::Eigen
+  PRIVATE tomlplusplus::tomlplusplus)
 add_library(dcmstress::campaign ALIAS dcmstress_campaign)
