@@ -8,6 +8,6 @@ add_library(dcmstress_campaign STATIC
 )
 target_include_directories(dcmstress_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dcmstress_campaign
-  PUBLIC dcmstress::common dcmstress::dcm dcmstress::model Eigen3::Eigen
+  PUBLIC dcmstress::common dcmstress::dcm dcmstress::model dcmstress::control Eigen3::Eigen
   PRIVATE tomlplusplus::tomlplusplus)
 add_library(dcmstress::campaign ALIAS dcmstress_campaign)

@@ -88,18 +88,14 @@ RobotConfig parse_robot_config(const std::string& toml_text, const std::filesyst
   config.step_limits.y = limits.number("y", 0.0, 1.0, "m", true);
   config.step_limits.min_foot_distance = limits.number("min_foot_distance", 0.0, 2.0, "m");
 
-  StrictTomlTable gains = root.table("controller", {"k_xi", "swing_kp", "swing_kd", "swing_rot_kp", "swing_rot_kd",
-                                                    "torso_kp", "torso_kd", "posture_kp", "posture_kd"});
-  ControllerGains& c = config.controller;
-  c.k_xi = gains.number("k_xi", 0.0, 20.0, "1/s", true);
-  c.swing_kp = gains.number("swing_kp", 0.0, 1e5, "N/m", true);
-  c.swing_kd = gains.number("swing_kd", 0.0, 1e4, "N s/m");
-  c.swing_rot_kp = gains.number("swing_rot_kp", 0.0, 1e4, "N m/rad", true);
-  c.swing_rot_kd = gains.number("swing_rot_kd", 0.0, 1e3, "N m s/rad");
+  StrictTomlTable gains =
+      root.table("controller", {"k_xi", "swing_frequency", "torso_kp", "torso_kd", "posture_frequency"});
+  control::Gains& c = config.controller;
+  c.k_xi.setConstant(gains.number("k_xi", 0.0, 20.0, "1/s", true));
+  c.swing_frequency = gains.number("swing_frequency", 0.0, 200.0, "rad/s", true);
   c.torso_kp = gains.number("torso_kp", 0.0, 1e4, "N m/rad", true);
   c.torso_kd = gains.number("torso_kd", 0.0, 1e3, "N m s/rad");
-  c.posture_kp = gains.number("posture_kp", 0.0, 1e4, "N m/rad");
-  c.posture_kd = gains.number("posture_kd", 0.0, 1e3, "N m s/rad");
+  c.posture_frequency = gains.number("posture_frequency", 0.0, 200.0, "rad/s", true);
 
   StrictTomlTable sim = root.table("sim", {"foot_friction", "ground_friction", "foot_foot_collision",
                                            "fall_pelvis_min_height", "fall_com_support_distance"});

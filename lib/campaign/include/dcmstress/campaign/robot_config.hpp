@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 
+#include "dcmstress/control/controller_config.hpp"
+
 namespace dcmstress::campaign {
 
 /// One foot: its URDF link and its sole frame (origin at the foot centre on
@@ -44,18 +46,6 @@ struct StepLimits {
   double min_foot_distance = 0.18;  ///< m, least lateral distance of the foot centres
 };
 
-/// Default gains of the walking controller.
-struct ControllerGains {
-  double k_xi = 3.0;            ///< 1/s, DCM tracking gain (seed paper eq. 10)
-  double swing_kp = 2000.0;     ///< N/m, swing foot position stiffness
-  double swing_kd = 120.0;      ///< N s/m, swing foot position damping
-  double swing_rot_kp = 200.0;  ///< N m/rad, swing foot orientation stiffness
-  double swing_rot_kd = 20.0;   ///< N m s/rad, swing foot orientation damping
-  double torso_kp = 500.0;      ///< N m/rad, torso orientation stiffness
-  double torso_kd = 60.0;       ///< N m s/rad, torso orientation damping
-  double posture_kp = 50.0;     ///< N m/rad, joint posture stiffness
-  double posture_kd = 5.0;      ///< N m s/rad, joint posture damping
-};
 
 /// What the simulator needs beyond the URDF.
 struct SimConfig {
@@ -74,7 +64,7 @@ struct RobotConfig {
   FeetConfig feet;
   StanceConfig stance;
   StepLimits step_limits;
-  ControllerGains controller;
+  control::Gains controller;   ///< default gains of the walking controller
   SimConfig sim;
 };
 
