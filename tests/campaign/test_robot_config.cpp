@@ -163,7 +163,7 @@ TEST_CASE("robot.toml names checked against the URDF are errors naming the key")
     const RobotConfig config = parse_robot_config(toro_toml_with("com_height = 0.924", "com_height = 0.99"), file, kToro);
     const auto model = build_robot_model(config);
     CHECK_THAT(input_error_message([&] { robot_nominal_stance(model, config); }),
-               Contains("[stance]") && Contains("com_height 0.95 m differs"));
+               Contains("[stance]") && Contains("com_height 0.99 m differs"));
   }
   SECTION("a stance outside the joint limits") {
     const RobotConfig config = parse_robot_config(
