@@ -34,7 +34,7 @@ WholeBodyController::WholeBodyController(const model::Model& model, const Contro
     : model_(model),
       gains_(config.gains),
       wrench_config_(config.wrench),
-      foot_polygon_(config.foot_polygon),
+      foot_polygons_(config.foot_polygons),
       sole_{require_frame(model, config.frames.left_sole), require_frame(model, config.frames.right_sole)},
       torso_(require_frame(model, config.frames.torso)),
       q_posture_(q_posture),
@@ -113,7 +113,7 @@ const Eigen::VectorXd& WholeBodyController::compute(const model::Data& data, con
   for (int i = 0; i < 2; ++i) {
     feet[i].p_W_sole = frames.X_W_sole[i].translation();
     feet[i].yaw = yaw_of(frames.X_W_sole[i].linear());
-    feet[i].polygon = &foot_polygon_;
+    feet[i].polygon = &foot_polygons_[i];
     feet[i].share_limit = task.contacts.share_limit[i];
   }
   wrenches_ = distribute_wrench(wrench_config_, task.F_W, M_W_com, data.p_W_com, feet);

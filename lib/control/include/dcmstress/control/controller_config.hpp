@@ -4,6 +4,7 @@
 /// defaults and units. Loading it from robot.toml and campaign files lives in
 /// lib/campaign.
 
+#include <array>
 #include <string>
 
 #include <Eigen/Core>
@@ -46,7 +47,9 @@ struct ControllerConfig {
   dcm::Timing timing;                 ///< T_SS, T_DS, dz
   Strategy strategy;
   Gains gains;
-  dcm::ConvexPolygon foot_polygon = dcm::ConvexPolygon::rectangle(0.095, 0.0475);  ///< m, real sole, sole frame
+  /// m, the real soles (left, right), in their sole frames.
+  std::array<dcm::ConvexPolygon, 2> foot_polygons{dcm::ConvexPolygon::rectangle(0.095, 0.0475),
+                                                  dcm::ConvexPolygon::rectangle(0.095, 0.0475)};
   dcm::ConvexPolygon virtual_foot = dcm::ConvexPolygon::rectangle(0.05, 0.03);     ///< m, V~ (seed paper VI)
   dcm::StepLimits step_limits;
   SwingConfig swing;

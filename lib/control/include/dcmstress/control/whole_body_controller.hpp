@@ -71,7 +71,7 @@ class WholeBodyController {
   const model::Model& model_;
   Gains gains_;
   WrenchDistributionConfig wrench_config_;
-  dcm::ConvexPolygon foot_polygon_;
+  std::array<dcm::ConvexPolygon, 2> foot_polygons_;
   std::array<model::FrameId, 2> sole_;
   model::FrameId torso_;
   Eigen::VectorXd q_posture_;

@@ -1,0 +1,212 @@
+#include "dcmstress/campaign/episode.hpp"
+
+#include <cmath>
+#include <exception>
+#include <numbers>
+#include <sstream>
+
+#include "dcmstress/campaign/robot_model.hpp"
+#include "dcmstress/control/gait.hpp"
+#include "dcmstress/input_error.hpp"
+#include "dcmstress/model/kinematics.hpp"
+#include "dcmstress/model/update.hpp"
+#include "dcmstress/sim/simulator.hpp"
+
+namespace dcmstress::campaign {
+namespace {
+
+constexpr std::size_t kSpareFootsteps = 4;
+
+dcm::Timing timing_of(const RobotAssets& robot, const EpisodeSpec& spec) {
+  return dcm::Timing{spec.t_ss, spec.t_ds, robot.config.stance.com_height};
+}
+
+/// The plan of the spec, starting from the nominal stance's feet.
+dcm::FootstepPlan episode_plan(const RobotAssets& robot, const EpisodeSpec& spec) {
+  model::Data data(robot.model);
+  model::update(robot.model, data, robot.q_nominal, Eigen::VectorXd::Zero(robot.model.nv()));
+  const auto foot = [&](std::string_view frame, dcm::Side side) {
+    const Eigen::Isometry3d X = model::frame_pose(robot.model, data, *robot.model.find_frame(frame));
+    return dcm::Footstep{X.translation(), std::atan2(X.linear()(1, 0), X.linear()(0, 0)), side};
+  };
+  return control::plan_gait(spec.gait, foot(kLeftSoleFrame, dcm::Side::Left),
+                            foot(kRightSoleFrame, dcm::Side::Right), kSpareFootsteps);
+}
+
+/// Walk time of a phase instant; throws if the plan has no such instant.
+double walk_time(const dcm::Timing& timing, std::size_t footsteps, const PhaseTime& at, const char* what) {
+  const bool single = at.support == dcm::Support::Single;
+  const std::size_t last_step = footsteps - 2;
+  if ((single && (at.step < 1 || at.step > last_step)) || at.step > last_step) {
+    std::ostringstream msg;
+    msg << what << ": step " << at.step << " does not exist in this walk: its " << (single ? "single" : "double")
+        << " supports are steps " << (single ? 1 : 0) << " to " << last_step;
+    throw InputError(msg.str());
+  }
+  const double duration = dcm::phase_duration(timing, at.support);
+  if (!(at.offset >= 0.0 && at.offset < duration)) {
+    std::ostringstream msg;
+    msg << what << ": " << at.offset << " s into the phase is outside [0, " << duration << ") s";
+    throw InputError(msg.str());
+  }
+  return dcm::phase_start_time(timing, at.step, at.support) + at.offset;
+}
+
+/// The force of a perturbation as a world-frame impulse, from its direction in
+/// the heading frame of the walk at that time.
+Eigen::Vector3d impulse_W(const Perturbation& p, const dcm::FootstepPlan& plan, const dcm::Timing& timing,
+                          double t_walk) {
+  const double heading = control::heading_at(plan, dcm::find_phase(timing, plan.size(), t_walk), timing);
+  const double a = heading + p.direction_deg * std::numbers::pi / 180.0;
+  return p.impulse * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+}
+
+void check_perturbation(const Perturbation& p, const char* what) {
+  if (!(p.impulse > 0.0) || !(p.duration > 0.0) || !std::isfinite(p.direction_deg)) {
+    throw InputError(std::string(what) + ": impulse and duration must be > 0 and the direction finite");
+  }
+}
+
+struct Judgement {
+  double t = 0.0;
+  const char* reason = "walk_completed";
+};
+
+}  // namespace
+
+std::string_view to_string(Outcome outcome) noexcept {
+  switch (outcome) {
+    case Outcome::Recovered: return "recovered";
+    case Outcome::Fell: return "fell";
+    case Outcome::Error: return "error";
+  }
+  return "error";
+}
+
+EpisodeTimeline episode_timeline(const EpisodeSpec& spec, std::size_t footsteps) {
+  const dcm::Timing timing{spec.t_ss, spec.t_ds, 1.0};
+  EpisodeTimeline tl;
+  tl.walk_start = spec.stand_time;
+  tl.walk_end = spec.stand_time + dcm::walk_duration(timing, footsteps);
+  if (spec.push) {
+    const double t = spec.stand_time + walk_time(timing, footsteps, spec.push->force.at, "push.at");
+    tl.push = std::make_pair(t, t + spec.push->force.duration);
+  }
+  if (spec.swing_disturbance) {
+    const PhaseTime& at = spec.swing_disturbance->force.at;
+    if (at.support != dcm::Support::Single) throw InputError("swing_disturbance.at: must be a single support (SS)");
+    const double t = spec.stand_time + walk_time(timing, footsteps, at, "swing_disturbance.at");
+    tl.disturbance = std::make_pair(t, t + spec.swing_disturbance->force.duration);
+  }
+  return tl;
+}
+
+EpisodeResult run_episode(const RobotAssets& robot, const EpisodeSpec& spec, EpisodeObserver* observer) {
+  const dcm::Timing timing = timing_of(robot, spec);
+  dcm::validate(timing);
+  const dcm::FootstepPlan plan = episode_plan(robot, spec);
+  const EpisodeTimeline timeline = episode_timeline(spec, plan.size());
+
+  sim::Simulator sim(*robot.urdf, simulator_config(robot.config));
+  sim.reset(robot.q_nominal, Eigen::VectorXd::Zero(robot.model.nv()));
+
+  double last_perturbation_end = -1.0;
+  if (spec.push) {
+    check_perturbation(spec.push->force, "push");
+    const auto [t0, t1] = *timeline.push;
+    sim.add_link_force(sim::LinkForce::from_impulse(spec.push->link, spec.push->force.point,
+                                                    impulse_W(spec.push->force, plan, timing, t0 - spec.stand_time), t0,
+                                                    spec.push->force.duration));
+    last_perturbation_end = t1;
+  }
+  if (spec.swing_disturbance) {
+    const SwingDisturbance& d = *spec.swing_disturbance;
+    check_perturbation(d.force, "swing_disturbance");
+    const auto [t0, t1] = *timeline.disturbance;
+    const bool left = plan[d.force.at.step + 1].side == dcm::Side::Left;
+    const FootConfig& foot = left ? robot.config.feet.left : robot.config.feet.right;
+    sim.add_link_force(sim::LinkForce::from_impulse(foot.link, d.at_sole ? foot.sole_offset : d.force.point,
+                                                    impulse_W(d.force, plan, timing, t0 - spec.stand_time), t0,
+                                                    d.force.duration));
+    last_perturbation_end = std::max(last_perturbation_end, t1);
+  }
+
+  control::ControllerConfig config =
+      controller_config(robot.config, spec.t_ss, spec.t_ds, spec.strategy);
+  config.swing.apex_height = spec.swing_apex;
+  control::WalkingController controller(robot.model, config, plan, robot.q_nominal);
+
+  Judgement judge;
+  if (last_perturbation_end >= 0.0 && !spec.termination.walk_to_end) {
+    judge = {last_perturbation_end + spec.termination.settle_time, "settled"};
+  } else {
+    judge = {timeline.walk_end + spec.termination.settle_time, "walk_completed"};
+  }
+  judge.t = std::min(judge.t, spec.termination.max_time);
+
+  if (observer) observer->on_start(timeline);
+  EpisodeResult result;
+  double sum_e2 = 0.0;
+  long n_e = 0;
+  try {
+    for (;;) {
+      const sim::RobotState state = sim.sense();
+      const double t = state.t;
+      const Eigen::VectorXd& tau = controller.tick(t - spec.stand_time, state.q, state.v,
+                                                   {state.feet[0].f_W.z(), state.feet[1].f_W.z()});
+      const control::TickLog& log = controller.log();
+      if (!tau.allFinite() || !state.q.allFinite() || !state.v.allFinite()) {
+        result.outcome = Outcome::Error;
+        result.reason = "non-finite state or torques";
+        result.end_time = t;
+        break;
+      }
+      const double e = (log.xi_W - log.xi_W_ref).head<2>().norm();
+      result.max_dcm_error = std::max(result.max_dcm_error, e);
+      if (t >= timeline.walk_start && t <= timeline.walk_end) {
+        sum_e2 += e * e;
+        ++n_e;
+      }
+      result.max_step_adjustment = std::max(result.max_step_adjustment, log.dp.norm());
+      if (const auto& td = controller.pipeline_output().touchdown) {
+        result.touchdowns.push_back({td->footstep, t, td->p_W_target, td->p_W_landed});
+        ++result.steps_completed;
+      }
+      if (observer) {
+        TickRecord record;
+        record.t = t;
+        record.control = &log;
+        record.state = &state;
+        record.push_active = timeline.push && t >= timeline.push->first && t < timeline.push->second;
+        record.disturbance_active =
+            timeline.disturbance && t >= timeline.disturbance->first && t < timeline.disturbance->second;
+        observer->on_tick(record);
+      }
+      if (t >= judge.t) {
+        const bool settled = e <= spec.termination.dcm_error_bound;
+        result.outcome = settled ? Outcome::Recovered : Outcome::Fell;
+        result.reason = settled ? judge.reason : "dcm_error";
+        result.end_time = t;
+        break;
+      }
+      sim.set_joint_torques(tau);
+      sim.step();
+      if (const auto& fall = sim.fall()) {
+        result.outcome = Outcome::Fell;
+        result.reason = std::string(sim::to_string(fall->reason));
+        if (!fall->link.empty()) result.reason += ":" + fall->link;
+        result.fall_time = fall->t;
+        result.end_time = fall->t;
+        break;
+      }
+    }
+  } catch (const std::exception& e) {
+    result.outcome = Outcome::Error;
+    result.reason = e.what();
+    result.end_time = sim.time();
+  }
+  result.rms_dcm_error = n_e > 0 ? std::sqrt(sum_e2 / static_cast<double>(n_e)) : 0.0;
+  return result;
+}
+
+}  // namespace dcmstress::campaign
