@@ -1,6 +1,7 @@
 add_executable(dcmstress
   main.cpp
   gait_options.cpp
+  cmd_episode.cpp
   cmd_plan.cpp
   cmd_robot.cpp
   cmd_step_adjust.cpp

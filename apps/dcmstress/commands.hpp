@@ -11,6 +11,8 @@ namespace dcmstress::app {
 void add_plan_command(CLI::App& app);
 /// `step-adjust`: one push recovery solve as JSON.
 void add_step_adjust_command(CLI::App& app);
+/// `dcmstress episode`: one episode in Bullet (cmd_episode.cpp).
+void add_episode_command(CLI::App& app);
 /// `dcmstress robot info|check DIR` (cmd_robot.cpp).
 void add_robot_command(CLI::App& app);
 

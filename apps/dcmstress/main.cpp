@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   dcmstress::app::add_plan_command(app);
   dcmstress::app::add_step_adjust_command(app);
   dcmstress::app::add_robot_command(app);
+  dcmstress::app::add_episode_command(app);
 
   try {
     app.parse(argc, argv);

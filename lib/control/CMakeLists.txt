@@ -15,4 +15,7 @@ target_link_libraries(dcmstress_control PUBLIC dcmstress::dcm dcmstress::model E
 if(EXISTS ${PROJECT_SOURCE_DIR}/scratch/bringup.cpp)
   add_executable(bringup ${PROJECT_SOURCE_DIR}/scratch/bringup.cpp)
   target_link_libraries(bringup PRIVATE dcmstress::control dcmstress::sim)
+
+  add_executable(explore ${PROJECT_SOURCE_DIR}/scratch/explore.cpp)
+  target_link_libraries(explore PRIVATE dcmstress::campaign)
 endif()

@@ -49,14 +49,7 @@ FootConfig read_foot(StrictTomlTable table) {
 
 RobotConfig parse_robot_config(const std::string& toml_text, const std::filesystem::path& file,
                                const std::filesystem::path& folder) {
-  toml::table document;
-  try {
-    document = toml::parse(toml_text, file.string());
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << file.string() << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
-    throw InputError(msg.str());
-  }
+  const toml::table document = parse_toml(toml_text, file);
   StrictTomlTable root(document, file, "", {"name", "urdf", "feet", "stance", "step_limits", "controller", "sim"});
 
   RobotConfig config;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <fstream>
 #include <numeric>
 #include <sstream>
 #include <utility>
@@ -47,6 +48,24 @@ std::string range_text(double lower, double upper, std::string_view unit, bool o
 }
 
 }  // namespace
+
+toml::table parse_toml(const std::string& text, const std::filesystem::path& file) {
+  try {
+    return toml::parse(text, file.string());
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << file.string() << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
+    throw InputError(msg.str());
+  }
+}
+
+std::string read_text_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": cannot open this file (missing or not readable)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 StrictTomlTable::StrictTomlTable(const toml::table& table, std::filesystem::path file, std::string prefix,
                                  Keys allowed)

@@ -16,6 +16,12 @@
 
 namespace dcmstress::campaign {
 
+/// Parses TOML text; a syntax error becomes an InputError "file:line: TOML syntax error: ...".
+toml::table parse_toml(const std::string& text, const std::filesystem::path& file);
+
+/// The whole file; an InputError naming it if it cannot be read.
+std::string read_text_file(const std::filesystem::path& file);
+
 class StrictTomlTable {
  public:
   using Keys = std::initializer_list<std::string_view>;
@@ -23,6 +29,9 @@ class StrictTomlTable {
   /// `prefix` is the dotted path of `table` ("" for the root), `allowed` its keys.
   /// @throws InputError for the first key of `table` not in `allowed`.
   StrictTomlTable(const toml::table& table, std::filesystem::path file, std::string prefix, Keys allowed);
+
+  /// Whether the table has the key (for optional keys).
+  bool has(std::string_view key) const { return table_.get(key) != nullptr; }
 
   /// A required sub-table with its allowed keys.
   StrictTomlTable table(std::string_view key, Keys allowed);
@@ -43,6 +52,8 @@ class StrictTomlTable {
 
   /// "file:line: key", for the messages of later checks of a value.
   std::string where(std::string_view key) const;
+  /// Throws InputError "file:line: key: what".
+  [[noreturn]] void error(std::string_view key, const std::string& what) const { fail(key, table_.get(key), what); }
 
  private:
   const toml::node& required(std::string_view key);

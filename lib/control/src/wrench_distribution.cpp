@@ -13,12 +13,48 @@ dcm::ConvexPolygon world_polygon(const SupportFoot& foot) {
   return foot.polygon->rotated(foot.yaw).translated(foot.p_W_sole.head<2>());
 }
 
-dcm::ConvexPolygon hull(const dcm::ConvexPolygon& a, const dcm::ConvexPolygon& b) {
+/// Points of the convex hull of both polygons' vertices, allocation-free.
+struct VertexSet {
   std::array<Eigen::Vector2d, 2 * dcm::kMaxPolygonVertices> points;
-  std::size_t n = 0;
-  for (std::size_t j = 0; j < a.size(); ++j) points[n++] = a.vertex(j);
-  for (std::size_t j = 0; j < b.size(); ++j) points[n++] = b.vertex(j);
-  return dcm::ConvexPolygon::from_vertices(std::span<const Eigen::Vector2d>(points.data(), n));
+  std::size_t size = 0;
+  void add(const dcm::ConvexPolygon& p) {
+    for (std::size_t j = 0; j < p.size(); ++j) points[size++] = p.vertex(j);
+  }
+};
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+bool in_triangle(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                 const Eigen::Vector2d& c) {
+  const double d1 = cross(b - a, p - a), d2 = cross(c - b, p - b), d3 = cross(a - c, p - c);
+  return (d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0);
+}
+
+Eigen::Vector2d closest_on_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return a + s * ab;
+}
+
+/// The closest point of the convex hull of the vertex set to p. A point
+/// inside the hull lies in a triangle of vertices (Caratheodory); the closest
+/// point of an outside point lies on a hull edge, and every segment between
+/// two vertices lies in the hull, so the nearest of all such segments is it.
+Eigen::Vector2d closest_in_hull(const VertexSet& set, const Eigen::Vector2d& p) {
+  const auto& v = set.points;
+  const std::size_t n = set.size;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (std::size_t k = j + 1; k < n; ++k)
+        if (in_triangle(p, v[i], v[j], v[k])) return p;
+  Eigen::Vector2d best = v[0];
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i; j < n; ++j) {
+      const Eigen::Vector2d c = closest_on_segment(p, v[i], v[j]);
+      if ((c - p).squaredNorm() < (best - p).squaredNorm()) best = c;
+    }
+  return best;
 }
 
 /// Load shares of two feet from where c lies between their centres, capped by
@@ -51,8 +87,9 @@ WrenchDistribution distribute_wrench(const WrenchDistributionConfig& config,
 
   const dcm::ConvexPolygon poly0 = active[0] ? world_polygon(feet[0]) : dcm::ConvexPolygon();
   const dcm::ConvexPolygon poly1 = active[1] ? world_polygon(feet[1]) : dcm::ConvexPolygon();
-  const dcm::ConvexPolygon support =
-      active[0] && active[1] ? hull(poly0, poly1) : (active[0] ? poly0 : poly1);
+  VertexSet support;
+  if (active[0]) support.add(poly0);
+  if (active[1]) support.add(poly1);
   const double h = active[0] && active[1]
                        ? 0.5 * (feet[0].p_W_sole.z() + feet[1].p_W_sole.z())
                        : (active[0] ? feet[0].p_W_sole.z() : feet[1].p_W_sole.z());
@@ -63,7 +100,7 @@ WrenchDistribution distribute_wrench(const WrenchDistributionConfig& config,
 
   // 1. The force line through the CoM must meet the ground inside the support.
   Eigen::Vector2d cmp = x + d_z * F.head<2>() / F.z();
-  const Eigen::Vector2d cmp_in = support.closest_point(cmp);
+  const Eigen::Vector2d cmp_in = closest_in_hull(support, cmp);
   if ((cmp_in - cmp).norm() > 1e-12) {
     out.cmp_saturated = true;
     cmp = cmp_in;
@@ -77,7 +114,7 @@ WrenchDistribution distribute_wrench(const WrenchDistributionConfig& config,
   }
   // 2. The torso moment moves the centre of pressure within the support.
   Eigen::Vector2d c = cmp;
-  if (!out.cmp_saturated) c = support.closest_point(cmp + Eigen::Vector2d(-M_W_com.y(), M_W_com.x()) / F.z());
+  if (!out.cmp_saturated) c = closest_in_hull(support, cmp + Eigen::Vector2d(-M_W_com.y(), M_W_com.x()) / F.z());
 
   const Eigen::Vector2d d = c - x;
   const double tau_z_max = config.friction * F.z() * config.torsion_radius;

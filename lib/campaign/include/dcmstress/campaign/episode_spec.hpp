@@ -51,9 +51,11 @@ struct SwingDisturbance {
 
 /// How an episode ends and how its outcome is judged.
 struct Termination {
-  double settle_time = 2.0;     ///< s after the last perturbation (or after the walk, if
-                                ///< none) the robot must stand without falling
-  bool walk_to_end = false;     ///< judge only after the whole walk, even if perturbed earlier
+  double settle_time = 1.0;     ///< s after the walk (or after the last perturbation, when
+                                ///< walk_to_end is false) the robot must stand without falling
+  bool walk_to_end = true;      ///< judge only after the whole walk; false: judge settle_time
+                                ///< after the last perturbation (faster, but a robot that
+                                ///< stumbles on later can be judged recovered)
   double dcm_error_bound = 0.05; ///< m, recovered only if |xi - xi_ref| is below this at the end
   double max_time = 120.0;      ///< s of simulated time at most
 };
@@ -64,7 +66,9 @@ struct EpisodeSpec {
   double t_ss = 0.5;             ///< s, single support
   double t_ds = 0.1;             ///< s, double support
   double swing_apex = 0.06;      ///< m, swing-foot lift
-  double stand_time = 0.5;       ///< s standing before the walk starts
+  double stand_time = 1.5;       ///< s standing before the walk starts (the DCM reference
+                                 ///< leaves its rest point e^(-t/b) before the walk: 1.5 s
+                                 ///< start it within 0.1 mm of rest)
   control::Strategy strategy;
   std::optional<Push> push;
   std::optional<SwingDisturbance> swing_disturbance;

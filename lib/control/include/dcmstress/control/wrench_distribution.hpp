@@ -61,8 +61,8 @@ struct WrenchDistribution {
 
 /// Distributes F_W (total force on the robot) and M_W_com (moment about the
 /// CoM) over the feet whose share_limit > 0. Allocation-free.
-/// Requires at least one foot with share_limit > 0 and a polygon; the two
-/// polygons together have at most dcm::kMaxPolygonVertices vertices.
+/// Requires at least one foot with share_limit > 0 and a polygon. The support
+/// region is the convex hull of the loaded feet's polygons.
 WrenchDistribution distribute_wrench(const WrenchDistributionConfig& config,
                                      const Eigen::Vector3d& F_W, const Eigen::Vector3d& M_W_com,
                                      const Eigen::Vector3d& p_W_com,

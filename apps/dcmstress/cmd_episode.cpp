@@ -1,0 +1,173 @@
+/// @file
+/// `dcmstress episode`: one episode of TORO (or another robot folder) in
+/// Bullet, from an episode file and/or flags, with its outputs in --out.
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "commands.hpp"
+#include "dcmstress/campaign/episode.hpp"
+#include "dcmstress/campaign/episode_output.hpp"
+#include "dcmstress/campaign/episode_toml.hpp"
+#include "dcmstress/campaign/robot_assets.hpp"
+#include "dcmstress/input_error.hpp"
+
+namespace dcmstress::app {
+namespace {
+
+/// A perturbation given on the command line; unset fields keep the file's values.
+struct PerturbationFlags {
+  std::optional<double> direction_deg, impulse, force, duration, offset;
+  std::optional<std::size_t> step;
+  std::optional<std::string> phase;
+  bool any() const { return direction_deg || impulse || force || duration || offset || step || phase; }
+};
+
+struct EpisodeOptions {
+  std::string file;
+  std::string out;
+  std::optional<std::string> robot, strategy;
+  bool no_stumble = false;
+  std::optional<int> steps;
+  std::optional<double> step_length, step_lateral, step_width, turn_deg, t_ss, t_ds, stand_time, settle_time;
+  bool early_judgement = false;
+  std::optional<std::string> push_link;
+  PerturbationFlags push, swing;
+};
+
+void add_perturbation_flags(CLI::App* cmd, const std::string& prefix, PerturbationFlags& f, const std::string& what) {
+  cmd->add_option("--" + prefix + "-dir", f.direction_deg,
+                  what + " direction, deg in the heading frame (0 forward, 90 left, 180 backward, 270 right)");
+  cmd->add_option("--" + prefix + "-impulse", f.impulse, what + " impulse, N s (or give --" + prefix + "-force)");
+  cmd->add_option("--" + prefix + "-force", f.force, what + " force, N (impulse = force x duration)");
+  cmd->add_option("--" + prefix + "-duration", f.duration, what + " duration, s (default 0.1)");
+  cmd->add_option("--" + prefix + "-step", f.step, what + " timing: step index (step i = SS on footstep i, then DS)");
+  if (prefix == "push") cmd->add_option("--push-phase", f.phase, "push timing: phase of the step, SS or DS (default SS)");
+  cmd->add_option("--" + prefix + "-offset", f.offset, what + " timing: s into the phase (default 0.05)");
+}
+
+void apply(const PerturbationFlags& f, campaign::Perturbation& p, const char* flag_prefix) {
+  if (f.direction_deg) p.direction_deg = *f.direction_deg;
+  if (f.duration) p.duration = *f.duration;
+  if (f.impulse && f.force) throw InputError(std::string("--") + flag_prefix + "-impulse and --" + flag_prefix + "-force: give one of them");
+  if (f.impulse) p.impulse = *f.impulse;
+  if (f.force) p.impulse = *f.force * p.duration;
+  if (f.step) p.at.step = *f.step;
+  if (f.offset) p.at.offset = *f.offset;
+  if (f.phase) p.at.support = campaign::parse_support(*f.phase, "--push-phase");
+}
+
+campaign::EpisodeSpec build_spec(const EpisodeOptions& o) {
+  campaign::EpisodeSpec spec = o.file.empty() ? campaign::EpisodeSpec{} : campaign::load_episode_spec(o.file);
+  if (o.robot) spec.robot = *o.robot;
+  if (o.strategy) {
+    const auto stepping = control::stepping_from_name(*o.strategy);
+    if (!stepping) throw InputError("--strategy: '" + *o.strategy + "' is not a strategy (allowed: ankle, ankle+stepping, ankle+stepping-ss)");
+    spec.strategy.stepping = *stepping;
+  }
+  if (o.no_stumble) spec.strategy.stumble_recovery = false;
+  if (o.steps) spec.gait.steps = *o.steps;
+  if (o.step_length) spec.gait.step_length = *o.step_length;
+  if (o.step_lateral) spec.gait.step_lateral = *o.step_lateral;
+  if (o.step_width) spec.gait.step_width = *o.step_width;
+  if (o.turn_deg) spec.gait.turn = *o.turn_deg * M_PI / 180.0;
+  if (o.t_ss) spec.t_ss = *o.t_ss;
+  if (o.t_ds) spec.t_ds = *o.t_ds;
+  if (o.stand_time) spec.stand_time = *o.stand_time;
+  if (o.settle_time) spec.termination.settle_time = *o.settle_time;
+  if (o.early_judgement) spec.termination.walk_to_end = false;
+  if (o.push.any() || o.push_link) {
+    if (!spec.push) spec.push = campaign::Push{};
+    if (o.push_link) spec.push->link = *o.push_link;
+    apply(o.push, spec.push->force, "push");
+  }
+  if (o.swing.any()) {
+    if (!spec.swing_disturbance) spec.swing_disturbance = campaign::SwingDisturbance{};
+    apply(o.swing, spec.swing_disturbance->force, "swing");
+  }
+  if (spec.gait.steps < 1) throw InputError("--steps: must be at least 1");
+  if (!(spec.t_ss > 0.0) || !(spec.t_ds > 0.0)) throw InputError("--t-ss, --t-ds: must be > 0 s");
+  return spec;
+}
+
+/// A progress line on a terminal for episodes longer than a few seconds.
+class Progress : public campaign::EpisodeObserver {
+ public:
+  explicit Progress(campaign::EpisodeRecorder& recorder) : recorder_(recorder), tty_(isatty(STDERR_FILENO)) {}
+  void on_start(const campaign::EpisodeTimeline& timeline) override {
+    recorder_.on_start(timeline);
+    total_ = timeline.walk_end;
+  }
+  void on_tick(const campaign::TickRecord& r) override {
+    recorder_.on_tick(r);
+    if (tty_ && total_ > 3.0 && r.t >= next_) {
+      std::fprintf(stderr, "\rdcmstress episode: %5.1f s simulated (walk ends at %.1f s)", r.t, total_);
+      next_ = r.t + 0.5;
+      shown_ = true;
+    }
+  }
+  ~Progress() override {
+    if (shown_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  campaign::EpisodeRecorder& recorder_;
+  bool tty_;
+  bool shown_ = false;
+  double total_ = 0.0, next_ = 0.0;
+};
+
+void run(const EpisodeOptions& options) {
+  campaign::EpisodeSpec spec = build_spec(options);
+  const campaign::RobotAssets robot = campaign::load_robot_assets(spec.robot);
+  if (!options.step_width && (options.file.empty() || !campaign::load_episode_spec(options.file).gait.step_width))
+    spec.gait.step_width = robot.config.stance.step_width;
+  campaign::EpisodeRecorder recorder;
+  campaign::EpisodeResult result;
+  {
+    Progress progress(recorder);
+    result = campaign::run_episode(robot, spec, &progress);
+  }
+  campaign::write_episode_outputs(options.out, spec, result, recorder);
+  std::cout << campaign::to_string(result.outcome) << " (" << result.reason << "): " << result.steps_completed
+            << " steps, max DCM error " << result.max_dcm_error << " m, max step adjustment "
+            << result.max_step_adjustment << " m; outputs in " << options.out << "\n";
+}
+
+}  // namespace
+
+void add_episode_command(CLI::App& app) {
+  auto options = std::make_shared<EpisodeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "episode",
+      "Run one episode in Bullet: the robot stands, walks the gait under the strategy, optionally pushed and/or\n"
+      "disturbed on the swing foot. Writes timeseries.csv, summary.json and dcm.svg into --out.\n"
+      "Flags override the values of the episode file (see campaigns/episode-example.toml for its schema).");
+  cmd->add_option("file", options->file, "episode file (TOML); optional")->check(CLI::ExistingFile);
+  cmd->add_option("--out", options->out, "output folder (created if needed)")->required();
+  cmd->add_option("--robot", options->robot, "robot folder (default robots/toro)");
+  cmd->add_option("--strategy", options->strategy, "ankle | ankle+stepping | ankle+stepping-ss (default ankle+stepping)");
+  cmd->add_flag("--no-stumble", options->no_stumble, "turn stumble recovery (VRP adaptation, section V) off");
+  cmd->add_option("--steps", options->steps, "advancing steps before the closing step (default 10)");
+  cmd->add_option("--step-length", options->step_length, "m per step along the heading (< 0: backward; default 0.15)");
+  cmd->add_option("--step-lateral", options->step_lateral, "m sideways per leading-foot step (> 0: left; default 0)");
+  cmd->add_option("--step-width", options->step_width, "m between the foot centres (default: the robot's stance)");
+  cmd->add_option("--turn-deg", options->turn_deg, "deg of heading change per step (> 0: left; default 0)");
+  cmd->add_option("--t-ss", options->t_ss, "s, single support (default 0.5)");
+  cmd->add_option("--t-ds", options->t_ds, "s, double support (default 0.1)");
+  cmd->add_option("--stand-time", options->stand_time, "s standing before the walk (default 1.5)");
+  cmd->add_option("--settle-time", options->settle_time, "s after the walk (or the last perturbation) to judge the outcome (default 1)");
+  cmd->add_flag("--early-judgement", options->early_judgement,
+                "judge settle-time after the last perturbation instead of after the whole walk");
+  cmd->add_option("--push-link", options->push_link, "link pushed (default torso)");
+  add_perturbation_flags(cmd, "push", options->push, "push");
+  add_perturbation_flags(cmd, "swing", options->swing, "swing-foot disturbance (in a single support)");
+  cmd->callback([options] { run(*options); });
+}
+
+}  // namespace dcmstress::app
