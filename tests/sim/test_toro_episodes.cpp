@@ -129,3 +129,28 @@ TEST_CASE("TORO: two episodes with the same inputs are bit-identical", "[sim][to
   CAPTURE(first.fall() ? sim::to_string(first.fall()->reason) : "none");
   CHECK_FALSE(first.fall());
 }
+
+TEST_CASE("TORO: the feet collide with each other only when configured to", "[sim][toro]") {
+  const model::Model model = load_toro_model();
+  const auto urdf = load_urdf(kToro);
+  const int hip_roll = *model.find_joint("l_hip_roll");
+  const Eigen::VectorXd q0 = sim::test::toro_nominal_stance(model) + 2.0 * Eigen::VectorXd::Unit(model.nq(), 2);
+  const auto left_foot_y_after_swing_inwards = [&](bool foot_foot_collision) {
+    sim::SimConfig config;
+    config.fixed_base = true;
+    config.gravity_W.setZero();
+    config.foot_foot_collision = foot_foot_collision;
+    sim::Simulator simulator(*urdf, config);
+    simulator.reset(q0, Eigen::VectorXd::Zero(model.nv()));
+    for (int k = 0; k < 1500; ++k) {
+      const sim::RobotState s = simulator.sense();
+      Eigen::VectorXd tau = -20.0 * s.v.tail(model.n_joints());
+      tau[hip_roll] += 300.0 * (q0[7 + hip_roll] - 0.35 - s.q[7 + hip_roll]);  // 0.35 rad inwards
+      simulator.set_joint_torques(tau);
+      simulator.step();
+    }
+    return simulator.link_pose("l_foot").translation().y() - simulator.link_pose("r_foot").translation().y();
+  };
+  CHECK(left_foot_y_after_swing_inwards(false) < 0.0);  // through the right foot
+  CHECK(left_foot_y_after_swing_inwards(true) > 0.09);  // stopped at it (feet 0.095 m wide)
+}

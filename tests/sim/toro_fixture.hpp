@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 namespace dcmstress::sim::test {
@@ -24,13 +25,14 @@ namespace dcmstress::sim::test {
 inline constexpr double kToroKneeBend = 1.25;    // rad, robot.toml [stance] knee_bend
 inline constexpr double kToroStepWidth = 0.226;  // m, robot.toml [stance] step_width
 
-/// TORO with sole frames (robot.toml [feet] sole_offset) named l_sole, r_sole.
-inline model::Model load_toro_model() {
+/// TORO with sole frames (robot.toml [feet] sole_offset) named l_sole, r_sole;
+/// `source_root` is the project's source folder.
+inline model::Model load_toro_model(const std::filesystem::path& source_root = ".") {
   Eigen::Isometry3d X_foot_sole = Eigen::Isometry3d::Identity();
   X_foot_sole.translation() = Eigen::Vector3d(0.04, 0.0, -0.08);
   const std::array<model::FrameSpec, 2> soles{model::FrameSpec{"l_sole", "l_foot", X_foot_sole},
                                               model::FrameSpec{"r_sole", "r_foot", X_foot_sole}};
-  return model::build_model("robots/toro/toro.urdf", soles);
+  return model::build_model(source_root / "robots/toro/toro.urdf", soles);
 }
 
 /// Both soles flat on the ground, knees bent, CoM above the feet midpoint.

@@ -6,8 +6,7 @@ namespace dcmstress::sim {
 
 LinkForce LinkForce::from_impulse(std::string link, const Eigen::Vector3d& p_link, const Eigen::Vector3d& impulse_W,
                                   double t_start, double duration) {
-  return LinkForce{std::move(link), p_link, duration > 0.0 ? Eigen::Vector3d(impulse_W / duration) : impulse_W,
-                   t_start, duration};
+  return LinkForce{std::move(link), p_link, impulse_W / duration, t_start, duration};
 }
 
 }  // namespace dcmstress::sim

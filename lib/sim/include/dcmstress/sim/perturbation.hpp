@@ -19,7 +19,8 @@ struct LinkForce {
   double t_start = 0.0;                                 // s
   double duration = 0.0;                                // s; > 0
 
-  /// The force that delivers `impulse_W` [Ns] over `duration` [s].
+  /// The force that delivers `impulse_W` [Ns] over `duration` [s]
+  /// (Simulator::add_link_force rejects a duration that is not positive).
   static LinkForce from_impulse(std::string link, const Eigen::Vector3d& p_link,
                                 const Eigen::Vector3d& impulse_W, double t_start,
                                 double duration);
