@@ -8,7 +8,8 @@ dcmstress_test(test_sim_fall_detection SOURCES test_fall_detection.cpp LIBS dcms
 target_include_directories(test_sim_fall_detection PRIVATE ${SIM_PRIVATE})
 dcmstress_test(test_sim_robot_description SOURCES test_robot_description.cpp LIBS dcmstress::sim LABELS unit)
 target_include_directories(test_sim_robot_description PRIVATE ${SIM_PRIVATE})
-dcmstress_test(test_sim_simulator SOURCES test_simulator.cpp LIBS dcmstress::sim LABELS unit)
+find_package(Threads REQUIRED)
+dcmstress_test(test_sim_simulator SOURCES test_simulator.cpp LIBS dcmstress::sim Threads::Threads LABELS unit)
 
 # TORO against lib/model (tests only: lib/sim itself does not use lib/model).
 dcmstress_test(test_sim_toro_vs_model SOURCES test_toro_vs_model.cpp LIBS dcmstress::sim dcmstress::model LABELS sim)

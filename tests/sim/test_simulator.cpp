@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include <random>
+#include <thread>
 
 using namespace dcmstress::sim;
 using dcmstress::sim::test::kMiniBiped;
@@ -250,6 +251,22 @@ TEST_CASE("equal inputs give bit-identical trajectories; a reset equals a fresh 
     touched = touched || a[k][a[k].size() - 6 + 2] > 0.0;
   }
   CHECK(touched);  // the episode had ground contact
+}
+
+TEST_CASE("simulators on parallel threads give the sequential trajectories", "[sim][simulator]") {
+  const auto urdf = load_urdf(kMiniBiped);
+  Simulator reference(*urdf, SimConfig{});
+  const std::vector<Eigen::VectorXd> expected = scripted_episode(reference);
+  std::vector<std::vector<Eigen::VectorXd>> results(2);
+  std::vector<std::thread> threads;
+  for (auto& result : results) {
+    threads.emplace_back([&urdf, &result] {
+      Simulator sim(*urdf, SimConfig{});
+      result = scripted_episode(sim);
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  for (const auto& result : results) CHECK(result == expected);
 }
 
 TEST_CASE("a robot without torques collapses and the fall is recorded", "[sim][simulator]") {

@@ -93,7 +93,7 @@ BulletWorld::BulletWorld() = default;
 BulletWorld::~BulletWorld() = default;
 
 std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const SimConfig& config,
-                                         const std::vector<bool>& is_foot) {
+                                         const std::vector<int>& foot_of_segment) {
   auto w = std::make_unique<BulletWorld>();
   w->collision_config = std::make_unique<btDefaultCollisionConfiguration>();
   w->dispatcher = std::make_unique<btCollisionDispatcher>(w->collision_config.get());
@@ -132,19 +132,20 @@ std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const Si
     const int link = static_cast<int>(s) - 1;
     auto collider = std::make_unique<btMultiBodyLinkCollider>(w->body.get(), link);
     const bool inert = robot.segments[s].shapes.empty();
+    const bool foot = foot_of_segment[s] >= 0;
     if (inert) {
       w->shapes.push_back(std::make_unique<btSphereShape>(kInertRadius));
       collider->setCollisionShape(w->shapes.back().get());
     } else {
       collider->setCollisionShape(make_segment_shape(robot.segments[s], w->shapes));
     }
-    collider->setFriction(is_foot[s] ? config.foot_friction : config.link_friction);
+    collider->setFriction(foot ? config.foot_friction : config.link_friction);
     collider->setRestitution(0.0);
     collider->setRollingFriction(0.0);
     collider->setSpinningFriction(0.0);
     collider->setActivationState(DISABLE_DEACTIVATION);
-    const int group = inert ? kInertGroup : is_foot[s] ? kFootGroup : kLinkGroup;
-    const int mask = inert ? 0 : kGroundGroup | (is_foot[s] && config.foot_foot_collision ? kFootGroup : 0);
+    const int group = inert ? kInertGroup : foot ? kFootGroup : kLinkGroup;
+    const int mask = inert ? 0 : kGroundGroup | (foot && config.foot_foot_collision ? kFootGroup : 0);
     w->world->addCollisionObject(collider.get(), group, mask);
     if (link < 0) {
       w->body->setBaseCollider(collider.get());

@@ -43,9 +43,10 @@ struct BulletWorld {
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 };
 
-/// `is_foot[s]` marks the segments that are feet (collision groups: feet meet
-/// the ground and, if configured, each other; other links meet only the ground).
+/// `foot_of_segment[s]` >= 0 marks the segments that are feet (collision
+/// groups: feet meet the ground and, if configured, each other; other links
+/// meet only the ground).
 std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const SimConfig& config,
-                                         const std::vector<bool>& is_foot);
+                                         const std::vector<int>& foot_of_segment);
 
 }  // namespace dcmstress::sim

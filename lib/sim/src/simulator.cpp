@@ -1,12 +1,12 @@
 #include "dcmstress/sim/simulator.hpp"
 
+#include "bullet_convert.hpp"
 #include "bullet_world.hpp"
 #include "contact_sensing.hpp"
 #include "fall_detection.hpp"
 #include "robot_description.hpp"
 #include "state_mapping.hpp"
 
-#include "bullet_convert.hpp"
 #include "dcmstress/input_error.hpp"
 
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
@@ -14,7 +14,6 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
 #include <algorithm>
-#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -25,7 +24,7 @@ void require(bool ok, const std::string& key, const std::string& what) {
   if (!ok) throw InputError("SimConfig." + key + ": " + what);
 }
 
-void validate(const SimConfig& c) {
+SimConfig validated(SimConfig c) {
   require(c.dt > 0.0, "dt", "must be > 0 s, got " + std::to_string(c.dt));
   require(c.substeps >= 1, "substeps", "must be >= 1, got " + std::to_string(c.substeps));
   require(c.solver_iterations >= 1, "solver_iterations", "must be >= 1, got " + std::to_string(c.solver_iterations));
@@ -35,6 +34,7 @@ void validate(const SimConfig& c) {
   require(c.foot_friction >= 0.0, "foot_friction", "must be >= 0");
   require(c.link_friction >= 0.0, "link_friction", "must be >= 0");
   require(!c.foot_links.empty(), "foot_links", "must name at least one foot link");
+  return c;
 }
 
 /// A foot: its segment and its one box collision, in the foot link frame.
@@ -82,20 +82,18 @@ std::vector<int> foot_of_segment(const RobotDescription& robot, const std::vecto
 
 struct Simulator::Impl {
   Impl(const urdf::ModelInterface& urdf, SimConfig c)
-      : config((validate(c), std::move(c))),
+      : config(validated(std::move(c))),
         robot(describe_robot(urdf)),
         feet(make_feet(robot, config)),
-        sensor(foot_of_segment(robot, feet), static_cast<int>(feet.size())) {
-    const std::vector<int> foot = foot_of_segment(robot, feet);
-    is_foot.resize(foot.size());
-    for (std::size_t s = 0; s < foot.size(); ++s) is_foot[s] = foot[s] >= 0;
+        foot_index(foot_of_segment(robot, feet)),
+        sensor(foot_index, static_cast<int>(feet.size())) {
     const int n = static_cast<int>(robot.joint_names.size());
     effort.resize(n);
     for (int i = 0; i < n; ++i) effort[i] = robot.segments[i + 1].effort;
   }
 
   void rebuild(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0) {
-    world = build_world(robot, config, is_foot);
+    world = build_world(robot, config, foot_index);
     write_state(robot, q0, v0, *world->body);
     world->body->forwardKinematics(scratch_rot, scratch_pos);
     world->body->updateCollisionObjectWorldTransforms(scratch_rot, scratch_pos);
@@ -183,7 +181,7 @@ struct Simulator::Impl {
   SimConfig config;
   RobotDescription robot;
   std::vector<Foot> feet;
-  std::vector<bool> is_foot;
+  std::vector<int> foot_index;  // per segment: its foot, -1 if it is none
   ContactSensor sensor;
   Eigen::VectorXd effort;
   std::unique_ptr<BulletWorld> world;
