@@ -58,6 +58,7 @@ TEST_CASE("TORO stands 10 s on both feet; the feet slip less than 2 mm", "[sim][
 
   CHECK(simulator.time() == Approx(10.0));
   CHECK_FALSE(simulator.fall());
+  CHECK(simulator.solver_fallbacks() == 0);
   CHECK((simulator.link_pose("l_foot").translation() - p_W_lfoot0).head<2>().norm() < 2e-3);
   CHECK((simulator.link_pose("r_foot").translation() - p_W_rfoot0).head<2>().norm() < 2e-3);
   const sim::RobotState s = simulator.sense();

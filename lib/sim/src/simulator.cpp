@@ -12,6 +12,7 @@
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -265,5 +266,10 @@ Eigen::Vector3d Simulator::linear_momentum_W() const {
 }
 
 const std::optional<Fall>& Simulator::fall() const { return impl_->fall; }
+
+int Simulator::solver_fallbacks() const {
+  const auto* mlcp = dynamic_cast<const btMultiBodyMLCPConstraintSolver*>(impl_->world->solver.get());
+  return mlcp != nullptr ? mlcp->getNumFallbacks() : 0;
+}
 
 }  // namespace dcmstress::sim

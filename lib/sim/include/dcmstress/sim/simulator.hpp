@@ -74,6 +74,10 @@ class Simulator {
   /// The first fall since reset, if any.
   const std::optional<Fall>& fall() const;
 
+  /// Steps since reset in which the MLCP (Dantzig) solver failed and Bullet
+  /// fell back to sequential impulses; always 0 for kSequentialImpulse.
+  int solver_fallbacks() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
