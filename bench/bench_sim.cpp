@@ -1,9 +1,11 @@
 // lib/sim speed on TORO: simulated ms per wall ms standing on both feet (8
 // contact points) and, in the same run, in free fall (no contacts) as the
 // baseline; and the cost of a fresh world (one per episode). Each iteration
-// is one episode of 10 s at 1 ms; only the simulator's calls (torques, step,
-// sense) are timed, the standing controller's torques are computed outside.
-// Run with --benchmark_repetitions (5 by default here) and read the medians.
+// is one episode of 10 s at 1 ms (the fresh world is not timed). The standing
+// robot runs a joint PD with a feed-forward computed once, so the timed loop
+// is the simulator (set torques, step, sense) plus about 0.1 us a tick.
+// Counters: simulated ms per wall ms and per thread-CPU ms (the machine is
+// shared: CPU time is the steadier figure). 5 repetitions; read the medians.
 
 #include "dcmstress/sim/simulator.hpp"
 
@@ -11,6 +13,8 @@
 
 #include <benchmark/benchmark.h>
 #include <urdf_parser/urdf_parser.h>
+
+#include <time.h>
 
 #include <chrono>
 #include <filesystem>
@@ -48,36 +52,53 @@ sim::SimConfig config_of(const benchmark::State& state) {
   return config;
 }
 
-void report(benchmark::State& state, double simulated_s, double wall_s) {
-  state.SetIterationTime(wall_s);
-  state.counters["sim_ms_per_wall_ms"] = simulated_s / wall_s;
-  state.counters["us_per_sim_ms"] = 1e3 * wall_s / simulated_s;
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
+
+/// Wall and thread-CPU time of one timed loop.
+class LoopTimer {
+ public:
+  LoopTimer() : wall0_(Clock::now()), cpu0_(thread_cpu_seconds()) {}
+
+  void report(benchmark::State& state, double simulated_s) const {
+    const double wall_s = std::chrono::duration<double>(Clock::now() - wall0_).count();
+    const double cpu_s = thread_cpu_seconds() - cpu0_;
+    state.SetIterationTime(wall_s);
+    state.counters["sim_ms_per_wall_ms"] = simulated_s / wall_s;
+    state.counters["sim_ms_per_cpu_ms"] = simulated_s / cpu_s;
+    state.counters["cpu_us_per_sim_ms"] = 1e3 * cpu_s / simulated_s;
+  }
+
+ private:
+  Clock::time_point wall0_;
+  double cpu0_;
+};
 
 void BM_StandBothFeet(benchmark::State& state) {
   const Toro& robot = toro();
   sim::Simulator simulator(*robot.urdf, config_of(state));
+  const sim::test::StandingController controller(robot.model, robot.q_stance, simulator.config().dt);
   const int steps = static_cast<int>(kEpisodeSeconds / simulator.config().dt);
   for (auto _ : state) {
     simulator.reset(robot.q_stance, Eigen::VectorXd::Zero(robot.model.nv()));
-    sim::test::StandingController controller(robot.model, robot.q_stance, simulator.config().dt);
     const Eigen::Vector3d p_W_lfoot0 = simulator.link_pose("l_foot").translation();
     const Eigen::Vector3d p_W_rfoot0 = simulator.link_pose("r_foot").translation();
     sim::RobotState s = simulator.sense();
-    Clock::duration wall{};
+    const LoopTimer timer;
     for (int k = 0; k < steps; ++k) {
-      const Eigen::VectorXd tau = controller.torques(s.q, s.v);
-      const Clock::time_point t0 = Clock::now();
-      simulator.set_joint_torques(tau);
+      simulator.set_joint_torques(controller.torques_fixed_feedforward(s.q, s.v));
       simulator.step();
       s = simulator.sense();
-      wall += Clock::now() - t0;
     }
-    report(state, simulator.time(), std::chrono::duration<double>(wall).count());
+    timer.report(state, simulator.time());
     const double slip_l = (simulator.link_pose("l_foot").translation() - p_W_lfoot0).head<2>().norm();
     const double slip_r = (simulator.link_pose("r_foot").translation() - p_W_rfoot0).head<2>().norm();
     state.counters["slip_mm"] = 1e3 * std::max(slip_l, slip_r);
     state.counters["fell"] = simulator.fall() ? 1.0 : 0.0;
+    state.counters["fallbacks"] = simulator.solver_fallbacks();
   }
 }
 
@@ -91,14 +112,14 @@ void BM_FreeFall(benchmark::State& state) {
   for (auto _ : state) {
     simulator.reset(q0, Eigen::VectorXd::Zero(robot.model.nv()));
     sim::RobotState s;
-    const Clock::time_point t0 = Clock::now();
+    const LoopTimer timer;
     for (int k = 0; k < steps; ++k) {
       simulator.set_joint_torques(tau);
       simulator.step();
       s = simulator.sense();
     }
+    timer.report(state, simulator.time());
     benchmark::DoNotOptimize(s);
-    report(state, simulator.time(), std::chrono::duration<double>(Clock::now() - t0).count());
   }
 }
 

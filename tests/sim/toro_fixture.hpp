@@ -72,6 +72,14 @@ class StandingController {
       kp_[j] = leg ? leg_kp : omega * omega * inertia;
       kd_[j] = std::min(2.0 * std::sqrt(kp_[j] * inertia), inertia / dt);
     }
+    tau_ref_ = torques(q_ref_, Eigen::VectorXd::Zero(model.nv()));
+  }
+
+  /// The PD with the gravity part taken at q_ref, computed once: nothing of
+  /// lib/model runs per tick (for timing the simulator alone).
+  Eigen::VectorXd torques_fixed_feedforward(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+    const int n = model_.n_joints();
+    return tau_ref_ + kp_.cwiseProduct(q_ref_.tail(n) - q.tail(n)) - kd_.cwiseProduct(v.tail(n));
   }
 
   Eigen::VectorXd torques(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
@@ -95,6 +103,7 @@ class StandingController {
   Eigen::MatrixXd J_;
   Eigen::VectorXd kp_;  // Nm/rad
   Eigen::VectorXd kd_;  // Nm s/rad
+  Eigen::VectorXd tau_ref_;  // Nm, the gravity part at q_ref
 };
 
 }  // namespace dcmstress::sim::test
