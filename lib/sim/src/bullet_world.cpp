@@ -56,7 +56,7 @@ btCollisionShape* make_segment_shape(const Segment& s, std::vector<std::unique_p
   auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false,
                                                     static_cast<int>(s.shapes.size()));
   for (const CollisionPrimitive& p : s.shapes) {
-    compound->addChildShape(to_bt(s.X_segment_com.inverse() * p.X_segment_shape), make_primitive(p, shapes));
+    compound->addChildShape(to_bt(s.X_segment_com.inverse() * p.X_owner_shape), make_primitive(p, shapes));
   }
   shapes.push_back(std::move(compound));
   return shapes.back().get();
@@ -73,7 +73,7 @@ std::unique_ptr<btMultiBody> make_multibody(const RobotDescription& robot, const
     // Bullet's link frames are the principal CoM frames (bullet-notes pitfall 8).
     const Eigen::Isometry3d X_pcom_joint = parent.X_segment_com.inverse() * s.X_parent_joint;
     const Eigen::Isometry3d X_pcom_com = X_pcom_joint * s.X_segment_com;
-    const Eigen::Matrix3d& R_com_S = s.X_segment_com.linear().transpose();
+    const Eigen::Matrix3d R_com_S = s.X_segment_com.linear().transpose();
     const Eigen::Quaterniond rot_parent_to_this(Eigen::Matrix3d(X_pcom_com.linear().transpose()));
     body->setupRevolute(link, s.mass, to_bt(s.principal_inertia), s.parent - 1, to_bt(rot_parent_to_this.normalized()),
                         to_bt(Eigen::Vector3d(R_com_S * s.axis)), to_bt(Eigen::Vector3d(X_pcom_joint.translation())),

@@ -92,7 +92,6 @@ class Builder {
     Segment s;
     s.link = joint.child_link_name;
     s.parent = parent;
-    s.joint = joint.name;
     s.X_parent_joint = X_P_J;
     const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
     if (!(axis.norm() > 1e-12)) fail("joint '" + joint.name + "'", "the axis must be a non-zero vector");
@@ -122,7 +121,7 @@ class Builder {
     Eigen::Matrix3d I_c;
     I_c << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     const Eigen::Isometry3d X_S_c = X_S_L * to_isometry(in.origin);
-    const Eigen::Matrix3d& R = X_S_c.linear();
+    const Eigen::Matrix3d R = X_S_c.linear();
     sums_[segment].add(in.mass, X_S_c.translation(), R * I_c * R.transpose());
   }
 
@@ -131,7 +130,7 @@ class Builder {
     for (const auto& collision : link.collision_array) {
       if (!collision || !collision->geometry) continue;
       CollisionPrimitive c;
-      c.X_segment_shape = to_isometry(collision->origin);
+      c.X_owner_shape = to_isometry(collision->origin);
       const urdf::Geometry& g = *collision->geometry;
       switch (g.type) {
         case urdf::Geometry::BOX: {
@@ -162,7 +161,7 @@ class Builder {
         fail("link '" + link.name + "' <collision>", "geometry sizes must be > 0 m");
       }
       in_link.push_back(c);
-      c.X_segment_shape = X_S_L * c.X_segment_shape;
+      c.X_owner_shape = X_S_L * c.X_owner_shape;
       out_.segments[segment].shapes.push_back(c);
     }
   }

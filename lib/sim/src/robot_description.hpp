@@ -22,7 +22,8 @@ struct CollisionPrimitive {
   Kind kind = Kind::kBox;
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // m; box: edge lengths; cylinder: (radius, length, 0)
                                                    // along z; sphere: (radius, 0, 0)
-  Eigen::Isometry3d X_segment_shape = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_owner_shape = Eigen::Isometry3d::Identity();  // in the segment frame (Segment::shapes)
+                                                                    // or the link frame (link_collisions)
 };
 
 /// Links rigidly attached to one another. The segment frame is the frame of
@@ -30,7 +31,6 @@ struct CollisionPrimitive {
 struct Segment {
   std::string link;                // URDF link whose frame is the segment frame
   int parent = -1;                 // parent segment; -1 for the base
-  std::string joint;               // the revolute joint into this segment (empty for the base)
   Eigen::Isometry3d X_parent_joint = Eigen::Isometry3d::Identity();  // joint frame at zero angle,
                                                                      // in the parent segment frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, in the segment (= joint) frame
@@ -53,9 +53,7 @@ struct RobotDescription {
   std::vector<Segment> segments;     // depth-first pre-order; segment i > 0 is Bullet link i - 1
   std::vector<std::string> joint_names;  // joint i moves segment i + 1
   std::map<std::string, LinkPlacement, std::less<>> links;
-  std::map<std::string, std::vector<CollisionPrimitive>, std::less<>> link_collisions;  // per link, with
-                                                                                       // X_segment_shape in
-                                                                                       // the link frame
+  std::map<std::string, std::vector<CollisionPrimitive>, std::less<>> link_collisions;  // per URDF link
   double total_mass = 0.0;
 
   /// @throws dcmstress::InputError for an unknown link name.

@@ -53,7 +53,7 @@ Foot make_foot(const RobotDescription& robot, const std::string& link) {
   require(shapes.size() == 1 && shapes.front().kind == CollisionPrimitive::Kind::kBox, "foot_links",
           "foot link '" + link + "' must have exactly one <collision>, a box (the sole)");
   require(it->second.segment > 0, "foot_links", "foot link '" + link + "' is rigidly attached to the base");
-  return Foot{link, it->second.segment, shapes.front().X_segment_shape, 0.5 * shapes.front().size};
+  return Foot{link, it->second.segment, shapes.front().X_owner_shape, 0.5 * shapes.front().size};
 }
 
 struct ActiveForce {
