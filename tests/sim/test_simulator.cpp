@@ -10,6 +10,9 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
+#include <limits>
+#include <numbers>
 #include <random>
 #include <thread>
 
@@ -278,4 +281,19 @@ TEST_CASE("a robot without torques collapses and the fall is recorded", "[sim][s
   REQUIRE(sim.fall());
   CHECK(sim.fall()->t > 0.0);
   CHECK(sim.fall()->t < 3.0);
+}
+
+TEST_CASE("a robot lying on the ground is a non-foot contact naming a link", "[sim][simulator]") {
+  SimConfig config;
+  config.fall.pelvis_min_height = -std::numeric_limits<double>::infinity();
+  Simulator sim(*load_urdf(kMiniBiped), config);
+  Eigen::VectorXd q = standing_q(6, Eigen::Vector3d(0.0, 0.0, 0.1));  // pelvis box: 0.1 m half depth
+  q.segment<4>(3) = Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitY())).coeffs();
+  sim.reset(q, Eigen::VectorXd::Zero(12));
+  for (int k = 0; k < 20 && !sim.fall(); ++k) sim.step();
+  REQUIRE(sim.fall());
+  CHECK(sim.fall()->reason == FallReason::kNonFootContact);
+  CHECK(sim.fall()->link != "");
+  CHECK(sim.fall()->link != "l_foot");
+  CHECK(sim.fall()->link != "r_foot");
 }
