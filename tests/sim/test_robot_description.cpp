@@ -2,7 +2,6 @@
 
 #include "robot_description.hpp"
 
-#include "dcmstress/input_error.hpp"
 #include "urdf_fixture.hpp"
 
 #include <catch2/catch.hpp>

@@ -3,7 +3,6 @@
 
 #include "dcmstress/sim/simulator.hpp"
 
-#include "dcmstress/input_error.hpp"
 #include "urdf_fixture.hpp"
 
 #include <catch2/catch.hpp>
