@@ -34,7 +34,7 @@ TEST_CASE("a non-foot link on the ground is a fall, naming the link", "[sim][fal
 
 TEST_CASE("the pelvis below its height is a fall", "[sim][fall]") {
   FallCheckInput in = standing_input();
-  in.pelvis_height = 0.49;
+  in.pelvis_height = 0.59;
   const auto fall = check_fall(FallConfig{}, in);
   REQUIRE(fall);
   CHECK(fall->reason == FallReason::kPelvisLow);

@@ -17,6 +17,7 @@
 
 using namespace dcmstress::sim;
 using dcmstress::sim::test::kMiniBiped;
+using dcmstress::sim::test::kSled;
 using dcmstress::sim::test::input_error_message;
 using dcmstress::sim::test::load_urdf;
 using dcmstress::sim::test::standing_q;
@@ -295,4 +296,26 @@ TEST_CASE("a robot lying on the ground is a non-foot contact naming a link", "[s
   CHECK(sim.fall()->link != "");
   CHECK(sim.fall()->link != "l_foot");
   CHECK(sim.fall()->link != "r_foot");
+}
+
+TEST_CASE("sliding friction is the product of the link's and the ground's coefficients", "[sim][simulator]") {
+  SimConfig config;
+  config.foot_links = {"l_foot"};
+  config.link_friction = 0.5;
+  config.ground_friction = 0.8;  // effective 0.4
+  Simulator sim(*load_urdf(kSled), config);
+  const double m = sim.total_mass();
+  const double g = 9.81;
+  const auto pulled = [&](double force_over_weight) {
+    sim.reset(standing_q(1, Eigen::Vector3d(0.0, 0.0, 0.05)), Eigen::VectorXd::Zero(7));
+    for (int k = 0; k < 100; ++k) sim.step();  // settle
+    const double x0 = sim.link_pose("pelvis").translation().x();
+    sim.add_link_force(LinkForce{"pelvis", Eigen::Vector3d::Zero(), Eigen::Vector3d(force_over_weight * m * g, 0, 0),
+                                 sim.time(), 1.0});
+    for (int k = 0; k < 500; ++k) sim.step();
+    return sim.link_pose("pelvis").translation().x() - x0;  // after 0.5 s
+  };
+  CHECK(std::abs(pulled(0.35)) < 1e-4);
+  const double expected = 0.5 * (0.45 - 0.4) * g * 0.5 * 0.5;  // a = (F/m - mu g)
+  CHECK(pulled(0.45) == Approx(expected).epsilon(0.05));
 }

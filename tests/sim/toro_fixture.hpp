@@ -22,7 +22,7 @@
 
 namespace dcmstress::sim::test {
 
-inline constexpr double kToroKneeBend = 1.25;    // rad, robot.toml [stance] knee_bend
+inline constexpr double kToroKneeBend = 1.30;    // rad, robot.toml [stance] knee_bend
 inline constexpr double kToroStepWidth = 0.226;  // m, robot.toml [stance] step_width
 
 /// TORO with sole frames (robot.toml [feet] sole_offset) named l_sole, r_sole;

@@ -14,6 +14,7 @@
 namespace dcmstress::sim::test {
 
 inline constexpr const char* kMiniBiped = "tests/sim/data/mini_biped.urdf";
+inline constexpr const char* kSled = "tests/sim/data/sled.urdf";
 inline constexpr const char* kToro = "robots/toro/toro.urdf";
 
 inline urdf::ModelInterfaceSharedPtr load_urdf(const std::string& path) {

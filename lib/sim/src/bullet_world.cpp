@@ -118,7 +118,7 @@ std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const Si
   w->ground = std::make_unique<btCollisionObject>();
   w->ground->setCollisionShape(w->shapes.back().get());
   w->ground->setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0.0, 0.0, -kGroundHalfThickness)));
-  w->ground->setFriction(1.0);
+  w->ground->setFriction(config.ground_friction);
   w->ground->setRestitution(0.0);
   w->ground->setRollingFriction(0.0);
   w->ground->setSpinningFriction(0.0);

@@ -33,6 +33,7 @@ SimConfig validated(SimConfig c) {
   require(c.solver != ContactSolver::kMlcpDantzig || c.global_cfm >= 1e-9, "global_cfm",
           "the MLCP (Dantzig) solver needs >= 1e-9, else it falls back on redundant foot contacts");
   require(c.foot_friction >= 0.0, "foot_friction", "must be >= 0");
+  require(c.ground_friction >= 0.0, "ground_friction", "must be >= 0");
   require(c.link_friction >= 0.0, "link_friction", "must be >= 0");
   require(!c.foot_links.empty(), "foot_links", "must name at least one foot link");
   return c;
