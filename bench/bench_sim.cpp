@@ -49,6 +49,7 @@ sim::SimConfig config_of(const benchmark::State& state) {
   sim::SimConfig config;
   config.solver = state.range(0) == 0 ? sim::ContactSolver::kSequentialImpulse : sim::ContactSolver::kMlcpDantzig;
   config.substeps = static_cast<int>(state.range(1));
+  config.foot_foot_collision = true;  // as robots/toro/robot.toml
   return config;
 }
 

@@ -49,7 +49,10 @@ bool inside_footprint(const Eigen::Vector3d& p_W, const Eigen::Isometry3d& X_W_s
 
 TEST_CASE("TORO stands 10 s on both feet; the feet slip less than 2 mm", "[sim][toro]") {
   const model::Model model = load_toro_model();
-  sim::Simulator simulator(*load_urdf(kToro), sim::SimConfig{});
+  sim::SimConfig config;
+  config.foot_foot_collision = GENERATE(false, true);  // robots/toro/robot.toml: true
+  CAPTURE(config.foot_foot_collision);
+  sim::Simulator simulator(*load_urdf(kToro), config);
   const Eigen::VectorXd q0 = sim::test::toro_nominal_stance(model);
   simulator.reset(q0, Eigen::VectorXd::Zero(model.nv()));
   const Eigen::Vector3d p_W_lfoot0 = simulator.link_pose("l_foot").translation();
