@@ -3,7 +3,7 @@
 // baseline; and the cost of a fresh world (one per episode). Each iteration
 // is one episode of 10 s at 1 ms (the fresh world is not timed). The standing
 // robot runs a joint PD with a feed-forward computed once, so the timed loop
-// is the simulator (set torques, step, sense) plus about 0.1 us a tick.
+// is the simulator (set torques, step, sense) plus a few vector operations.
 // Counters: simulated ms per wall ms and per thread-CPU ms (the machine is
 // shared: CPU time is the steadier figure). 5 repetitions; read the medians.
 
