@@ -1,6 +1,5 @@
-// lib/sim speed on TORO: simulated ms per wall ms standing on both feet (8
-// contact points) and, in the same run, in free fall (no contacts) as the
-// baseline; and the cost of a fresh world (one per episode). Each iteration
+// lib/sim speed on TORO: simulated ms per wall ms standing on both feet
+// and, in the same run, in free fall (no contacts) as the baseline; and the cost of a fresh world (one per episode). Each iteration
 // is one episode of 10 s at 1 ms (the fresh world is not timed). The standing
 // robot runs a joint PD with a feed-forward computed once, so the timed loop
 // is the simulator (set torques, step, sense) plus a few vector operations.
