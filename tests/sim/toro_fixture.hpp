@@ -66,8 +66,7 @@ class StandingController {
     kd_.resize(n);
     for (int j = 0; j < n; ++j) {
       const std::string& name = model.joint_names()[j];
-      const bool leg = name.rfind("l_", 0) == 0 || name.rfind("r_", 0) == 0 ? name.find("arm") == std::string::npos
-                                                                            : false;
+      const bool leg = (name.starts_with("l_") || name.starts_with("r_")) && name.find("_arm_") == std::string::npos;
       const double inertia = data_.M(6 + j, 6 + j);
       kp_[j] = leg ? leg_kp : omega * omega * inertia;
       kd_[j] = std::min(2.0 * std::sqrt(kp_[j] * inertia), inertia / dt);
