@@ -1,23 +1,20 @@
 // lib/sim speed on TORO: simulated ms per wall ms standing on both feet
-// and, in the same run, in free fall (no contacts) as the baseline; and the cost of a fresh world (one per episode). Each iteration
-// is one episode of 10 s at 1 ms (the fresh world is not timed). The standing
-// robot runs a joint PD with a feed-forward computed once, so the timed loop
-// is the simulator (set torques, step, sense) plus a few vector operations.
-// Counters: simulated ms per wall ms and per thread-CPU ms (the machine is
-// shared: CPU time is the steadier figure). 5 repetitions; read the medians.
-
-#include "dcmstress/sim/simulator.hpp"
-
-#include "toro_fixture.hpp"
+// and, in the same run, in free fall (no contacts) as the baseline; and the cost of a fresh world (one per episode).
+// Each iteration is one episode of 10 s at 1 ms (the fresh world is not timed). The standing robot runs a joint PD with
+// a feed-forward computed once, so the timed loop is the simulator (set torques, step, sense) plus a few vector
+// operations. Counters: simulated ms per wall ms and per thread-CPU ms (the machine is shared: CPU time is the steadier
+// figure). 5 repetitions; read the medians.
 
 #include <benchmark/benchmark.h>
-#include <urdf_parser/urdf_parser.h>
-
 #include <time.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <chrono>
 #include <filesystem>
 #include <stdexcept>
+
+#include "dcmstress/sim/simulator.hpp"
+#include "toro_fixture.hpp"
 
 namespace {
 
@@ -133,7 +130,11 @@ void BM_FreshWorld(benchmark::State& state) {
 // Args: {solver (0 sequential impulse, 1 MLCP Dantzig), substeps}.
 void solver_args(benchmark::internal::Benchmark* b) {
   b->ArgNames({"mlcp", "substeps"})->Args({1, 1})->Args({0, 1})->Args({1, 2})->Args({0, 2});
-  b->UseManualTime()->Iterations(1)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond);
+  b->UseManualTime()
+      ->Iterations(1)
+      ->Repetitions(kRepetitions)
+      ->ReportAggregatesOnly(true)
+      ->Unit(benchmark::kMillisecond);
 }
 
 BENCHMARK(BM_StandBothFeet)->Apply(solver_args);

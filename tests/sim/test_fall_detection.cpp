@@ -1,6 +1,6 @@
-#include "fall_detection.hpp"
-
 #include <catch2/catch.hpp>
+
+#include "fall_detection.hpp"
 
 using namespace dcmstress::sim;
 

@@ -1,16 +1,14 @@
 // URDF -> rigid segments: fixed joints lumped, principal CoM frames, errors.
 
-#include "robot_description.hpp"
-
-#include "urdf_fixture.hpp"
-
 #include <catch2/catch.hpp>
-
 #include <string>
 
+#include "robot_description.hpp"
+#include "urdf_fixture.hpp"
+
 using namespace dcmstress::sim;
-using dcmstress::sim::test::kMiniBiped;
 using dcmstress::sim::test::input_error_message;
+using dcmstress::sim::test::kMiniBiped;
 using dcmstress::sim::test::load_urdf;
 using dcmstress::sim::test::parse_urdf;
 
@@ -55,16 +53,20 @@ TEST_CASE("segment CoM frames are principal axes that reproduce the inertia", "[
 TEST_CASE("URDFs the simulator cannot represent are rejected by name", "[sim][robot_description]") {
   const std::string prismatic = R"(<joint name="slide" type="prismatic"><parent link="pelvis"/><child link="leg"/>
     <axis xyz="0 0 1"/><limit lower="0" upper="1" effort="10" velocity="1"/></joint>)";
-  CHECK_THAT(input_error_message([&] { describe_robot(*parse_urdf(one_joint_robot(prismatic, kLegBody))); }), Catch::Contains("joint 'slide'") && Catch::Contains("revolute"));
+  CHECK_THAT(input_error_message([&] { describe_robot(*parse_urdf(one_joint_robot(prismatic, kLegBody))); }),
+             Catch::Contains("joint 'slide'") && Catch::Contains("revolute"));
 
   const std::string revolute = R"(<joint name="hip" type="revolute"><parent link="pelvis"/><child link="leg"/>
     <axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>)";
-  CHECK_THAT(input_error_message([&] { describe_robot(*parse_urdf(one_joint_robot(revolute, ""))); }), Catch::Contains("link 'leg'") && Catch::Contains("mass"));
+  CHECK_THAT(input_error_message([&] { describe_robot(*parse_urdf(one_joint_robot(revolute, ""))); }),
+             Catch::Contains("link 'leg'") && Catch::Contains("mass"));
 
   const std::string mesh = kLegBody + R"(<collision><geometry><mesh filename="leg.stl"/></geometry></collision>)";
-  CHECK_THAT(input_error_message([&] { describe_robot(*parse_urdf(one_joint_robot(revolute, mesh))); }), Catch::Contains("link 'leg'") && Catch::Contains("box, cylinder and sphere"));
+  CHECK_THAT(input_error_message([&] { describe_robot(*parse_urdf(one_joint_robot(revolute, mesh))); }),
+             Catch::Contains("link 'leg'") && Catch::Contains("box, cylinder and sphere"));
 
   const std::string no_effort = R"(<joint name="spin" type="continuous"><parent link="pelvis"/><child link="leg"/>
     <axis xyz="0 0 1"/></joint>)";
-  CHECK_THAT(input_error_message([&] { describe_robot(*parse_urdf(one_joint_robot(no_effort, kLegBody))); }), Catch::Contains("joint 'spin'") && Catch::Contains("effort"));
+  CHECK_THAT(input_error_message([&] { describe_robot(*parse_urdf(one_joint_robot(no_effort, kLegBody))); }),
+             Catch::Contains("joint 'spin'") && Catch::Contains("effort"));
 }

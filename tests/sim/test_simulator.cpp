@@ -1,24 +1,21 @@
 // The Simulator on the small test biped: conventions, state round trips,
 // actuation limits, input errors, free fall, pushes and determinism.
 
-#include "dcmstress/sim/simulator.hpp"
-
-#include "urdf_fixture.hpp"
-
-#include <catch2/catch.hpp>
-
 #include <Eigen/Geometry>
-
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <random>
 #include <thread>
 
+#include "dcmstress/sim/simulator.hpp"
+#include "urdf_fixture.hpp"
+
 using namespace dcmstress::sim;
+using dcmstress::sim::test::input_error_message;
 using dcmstress::sim::test::kMiniBiped;
 using dcmstress::sim::test::kSled;
-using dcmstress::sim::test::input_error_message;
 using dcmstress::sim::test::load_urdf;
 using dcmstress::sim::test::standing_q;
 
@@ -30,9 +27,7 @@ SimConfig zero_gravity() {
   return config;
 }
 
-Eigen::Isometry3d translation(double x, double y, double z) {
-  return Eigen::Isometry3d(Eigen::Translation3d(x, y, z));
-}
+Eigen::Isometry3d translation(double x, double y, double z) { return Eigen::Isometry3d(Eigen::Translation3d(x, y, z)); }
 
 Eigen::Isometry3d rot_y(double angle) { return Eigen::Isometry3d(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY())); }
 
@@ -61,8 +56,8 @@ Eigen::Isometry3d base_pose(const Eigen::VectorXd& q) {
 std::vector<Eigen::VectorXd> scripted_episode(Simulator& sim) {
   const int n = sim.num_joints();
   sim.reset(standing_q(n, Eigen::Vector3d(0.0, 0.0, 0.985)), Eigen::VectorXd::Zero(6 + n));
-  sim.add_link_force(LinkForce::from_impulse("pelvis", Eigen::Vector3d(0.05, 0.0, 0.1), Eigen::Vector3d(8.0, 3.0, 0.0),
-                                             0.1, 0.05));
+  sim.add_link_force(
+      LinkForce::from_impulse("pelvis", Eigen::Vector3d(0.05, 0.0, 0.1), Eigen::Vector3d(8.0, 3.0, 0.0), 0.1, 0.05));
   std::vector<Eigen::VectorXd> out;
   for (int k = 0; k < 400; ++k) {
     Eigen::VectorXd tau(n);
@@ -81,8 +76,8 @@ std::vector<Eigen::VectorXd> scripted_episode(Simulator& sim) {
 
 TEST_CASE("joint order: depth-first from the root, child joints by name", "[sim][simulator]") {
   const Simulator sim(*load_urdf(kMiniBiped), SimConfig{});
-  CHECK(sim.joint_names() == std::vector<std::string>{"l_hip_pitch", "l_knee", "l_ankle_pitch", "r_hip_pitch",
-                                                      "r_knee", "r_ankle_pitch"});
+  CHECK(sim.joint_names() ==
+        std::vector<std::string>{"l_hip_pitch", "l_knee", "l_ankle_pitch", "r_hip_pitch", "r_knee", "r_ankle_pitch"});
   CHECK(sim.total_mass() == Approx(25.0).epsilon(1e-12));  // fixed head and massless sole lumped
 }
 
@@ -95,8 +90,8 @@ TEST_CASE("link poses follow the URDF frames at random configurations", "[sim][s
     const Eigen::Isometry3d X_W_base = base_pose(q);
     const Eigen::Isometry3d X_W_lfoot = X_W_base * translation(0, 0.1, -0.1) * rot_y(q[7]) * translation(0, 0, -0.4) *
                                         rot_y(q[8]) * translation(0, 0, -0.4) * rot_y(q[9]);
-    const Eigen::Isometry3d X_W_rshank = X_W_base * translation(0, -0.1, -0.1) * rot_y(q[10]) *
-                                         translation(0, 0, -0.4) * rot_y(q[11]);
+    const Eigen::Isometry3d X_W_rshank =
+        X_W_base * translation(0, -0.1, -0.1) * rot_y(q[10]) * translation(0, 0, -0.4) * rot_y(q[11]);
     const Eigen::Isometry3d X_W_lsole = X_W_lfoot * translation(0.04, 0, -0.08);
     const Eigen::Isometry3d X_W_head =
         X_W_base * translation(0.02, 0, 0.25) * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ());

@@ -1,6 +1,6 @@
-#include "support_polygon.hpp"
-
 #include <catch2/catch.hpp>
+
+#include "support_polygon.hpp"
 
 using dcmstress::sim::convex_hull;
 using dcmstress::sim::distance_outside;

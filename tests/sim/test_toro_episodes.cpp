@@ -1,14 +1,12 @@
 // TORO episodes in Bullet: standing 10 s under joint-space control, pushes in
 // the air, a push that fells it, and bit-identical repetitions.
 
-#include "dcmstress/sim/simulator.hpp"
+#include <catch2/catch.hpp>
+#include <vector>
 
+#include "dcmstress/sim/simulator.hpp"
 #include "toro_fixture.hpp"
 #include "urdf_fixture.hpp"
-
-#include <catch2/catch.hpp>
-
-#include <vector>
 
 using namespace dcmstress;
 using sim::test::kToro;
@@ -86,13 +84,14 @@ TEST_CASE("TORO in the air, gravity off: a push changes the momentum by its impu
   Eigen::VectorXd q0 = sim::test::toro_nominal_stance(model);
   q0[2] += 2.0;
   const auto [link, impulse, duration] = GENERATE(table<std::string, Eigen::Vector3d, double>({
-      {"torso", Eigen::Vector3d(60.0, 20.0, 0.0), 0.1},   // a push on the trunk
+      {"torso", Eigen::Vector3d(60.0, 20.0, 0.0), 0.1},  // a push on the trunk
       {"pelvis", Eigen::Vector3d(-15.0, 40.0, 5.0), 0.05},
       {"r_foot", Eigen::Vector3d(4.0, -2.0, 1.0), 0.03},  // a swing-foot disturbance
   }));
   CAPTURE(link);
   simulator.reset(q0, Eigen::VectorXd::Zero(model.nv()));
-  simulator.add_link_force(sim::LinkForce::from_impulse(link, Eigen::Vector3d(0.05, 0.02, 0.1), impulse, 0.0305, duration));
+  simulator.add_link_force(
+      sim::LinkForce::from_impulse(link, Eigen::Vector3d(0.05, 0.02, 0.1), impulse, 0.0305, duration));
   // The joints hold the posture, as a controller would: limp, the light
   // distal links whip at 17 rad/s and Bullet's O(dt) momentum drift reaches 6 %.
   sim::test::StandingController controller(model, q0, config.dt);
@@ -108,7 +107,8 @@ TEST_CASE("TORO: a hard push fells the standing robot and the reason is recorded
   const model::Model model = load_toro_model();
   sim::Simulator simulator(*load_urdf(kToro), sim::SimConfig{});
   stand(model, simulator, 3000,
-        {sim::LinkForce::from_impulse("torso", Eigen::Vector3d(0.0, 0.0, 0.2), Eigen::Vector3d(150.0, 0.0, 0.0), 0.5, 0.1)});
+        {sim::LinkForce::from_impulse("torso", Eigen::Vector3d(0.0, 0.0, 0.2), Eigen::Vector3d(150.0, 0.0, 0.0), 0.5,
+                                      0.1)});
   REQUIRE(simulator.fall());
   CHECK(simulator.fall()->t > 0.5);
   CHECK(simulator.fall()->t < 3.0);

@@ -2,16 +2,14 @@
 // order, masses, link poses, CoM and momentum at random states, and gravity
 // torques that hold a pinned robot still.
 
-#include "dcmstress/sim/simulator.hpp"
+#include <catch2/catch.hpp>
+#include <random>
 
 #include "dcmstress/model/center_of_mass.hpp"
 #include "dcmstress/model/kinematics.hpp"
+#include "dcmstress/sim/simulator.hpp"
 #include "toro_fixture.hpp"
 #include "urdf_fixture.hpp"
-
-#include <catch2/catch.hpp>
-
-#include <random>
 
 using namespace dcmstress;
 using sim::test::kToro;

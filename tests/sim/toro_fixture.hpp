@@ -3,6 +3,14 @@
 // and the nominal stance of robots/toro/robot.toml, and the joint-space
 // standing controller (PD about the stance plus lib/model's gravity torques).
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <string>
+
 #include "dcmstress/model/data.hpp"
 #include "dcmstress/model/dynamics.hpp"
 #include "dcmstress/model/kinematics.hpp"
@@ -10,15 +18,6 @@
 #include "dcmstress/model/stance.hpp"
 #include "dcmstress/model/update.hpp"
 #include "dcmstress/model/urdf_loader.hpp"
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <filesystem>
-#include <string>
 
 namespace dcmstress::sim::test {
 
@@ -37,8 +36,11 @@ inline model::Model load_toro_model(const std::filesystem::path& source_root = "
 
 /// Both soles flat on the ground, knees bent, CoM above the feet midpoint.
 inline Eigen::VectorXd toro_nominal_stance(const model::Model& model) {
-  const model::StanceSpec spec{*model.find_frame("l_sole"), *model.find_frame("r_sole"),
-                               *model.find_joint("l_knee"), *model.find_joint("r_knee"), kToroKneeBend,
+  const model::StanceSpec spec{*model.find_frame("l_sole"),
+                               *model.find_frame("r_sole"),
+                               *model.find_joint("l_knee"),
+                               *model.find_joint("r_knee"),
+                               kToroKneeBend,
                                kToroStepWidth};
   return model::nominal_stance(model, spec);
 }
@@ -100,8 +102,8 @@ class StandingController {
   model::FrameId left_sole_;
   model::FrameId right_sole_;
   Eigen::MatrixXd J_;
-  Eigen::VectorXd kp_;  // Nm/rad
-  Eigen::VectorXd kd_;  // Nm s/rad
+  Eigen::VectorXd kp_;       // Nm/rad
+  Eigen::VectorXd kd_;       // Nm s/rad
   Eigen::VectorXd tau_ref_;  // Nm, the gravity part at q_ref
 };
 

@@ -2,14 +2,13 @@
 // Test helpers: URDF files of the test robots (paths relative to the source
 // root, ctest's working directory).
 
-#include "dcmstress/input_error.hpp"
-
-#include <catch2/catch.hpp>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Core>
-
+#include <catch2/catch.hpp>
 #include <string>
+
+#include "dcmstress/input_error.hpp"
 
 namespace dcmstress::sim::test {
 

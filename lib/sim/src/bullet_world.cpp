@@ -1,7 +1,5 @@
 #include "bullet_world.hpp"
 
-#include "bullet_convert.hpp"
-
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
@@ -18,6 +16,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
 #include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
 
+#include "bullet_convert.hpp"
+
 namespace dcmstress::sim {
 namespace {
 
@@ -26,7 +26,7 @@ namespace {
 constexpr int kGroundGroup = 1 << 10;
 constexpr int kLinkGroup = 1 << 11;
 constexpr int kFootGroup = 1 << 12;
-constexpr int kInertGroup = 1 << 13;  // colliders of bodies without collision shapes: they meet nothing
+constexpr int kInertGroup = 1 << 13;   // colliders of bodies without collision shapes: they meet nothing
 constexpr double kInertRadius = 1e-3;  // m
 
 constexpr double kShapeMargin = 0.002;        // m; boxes and cylinders keep their outer size
@@ -53,8 +53,7 @@ btCollisionShape* make_primitive(const CollisionPrimitive& p, std::vector<std::u
 
 /// The segment's primitives in one compound, placed relative to its CoM frame.
 btCollisionShape* make_segment_shape(const Segment& s, std::vector<std::unique_ptr<btCollisionShape>>& shapes) {
-  auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false,
-                                                    static_cast<int>(s.shapes.size()));
+  auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, static_cast<int>(s.shapes.size()));
   for (const CollisionPrimitive& p : s.shapes) {
     compound->addChildShape(to_bt(s.X_segment_com.inverse() * p.X_owner_shape), make_primitive(p, shapes));
   }
@@ -65,8 +64,8 @@ btCollisionShape* make_segment_shape(const Segment& s, std::vector<std::unique_p
 std::unique_ptr<btMultiBody> make_multibody(const RobotDescription& robot, const SimConfig& config) {
   const Segment& base = robot.segments.front();
   const int num_links = static_cast<int>(robot.segments.size()) - 1;
-  auto body = std::make_unique<btMultiBody>(num_links, base.mass, to_bt(base.principal_inertia),
-                                            config.fixed_base, /*canSleep=*/false);
+  auto body = std::make_unique<btMultiBody>(num_links, base.mass, to_bt(base.principal_inertia), config.fixed_base,
+                                            /*canSleep=*/false);
   for (int link = 0; link < num_links; ++link) {
     const Segment& s = robot.segments[link + 1];
     const Segment& parent = robot.segments[s.parent];

@@ -2,12 +2,11 @@
 // One Bullet Featherstone world holding the robot and the ground; built fresh
 // for every episode (a reused world is not deterministic in Bullet 3.24).
 
-#include "robot_description.hpp"
-
-#include "dcmstress/sim/sim_config.hpp"
-
 #include <memory>
 #include <vector>
+
+#include "dcmstress/sim/sim_config.hpp"
+#include "robot_description.hpp"
 
 class btBroadphaseInterface;
 class btCollisionDispatcher;

@@ -1,12 +1,12 @@
 #include "contact_sensing.hpp"
 
-#include "bullet_convert.hpp"
-
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <utility>
+
+#include "bullet_convert.hpp"
 
 namespace dcmstress::sim {
 
@@ -37,9 +37,9 @@ int ContactSensor::accumulate(const btCollisionDispatcher& dispatcher, const btC
         continue;
       }
       const double normal = pt.getAppliedImpulse();
-      const Eigen::Vector3d impulse =
-          sign * (normal * to_eigen(pt.m_normalWorldOnB) + pt.m_appliedImpulseLateral1 * to_eigen(pt.m_lateralFrictionDir1) +
-                  pt.m_appliedImpulseLateral2 * to_eigen(pt.m_lateralFrictionDir2));
+      const Eigen::Vector3d impulse = sign * (normal * to_eigen(pt.m_normalWorldOnB) +
+                                              pt.m_appliedImpulseLateral1 * to_eigen(pt.m_lateralFrictionDir1) +
+                                              pt.m_appliedImpulseLateral2 * to_eigen(pt.m_lateralFrictionDir2));
       const Eigen::Vector3d p_W = to_eigen(ground_is_b ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
       Sums& s = sums_[foot];
       s.impulse_W += impulse;
@@ -60,7 +60,8 @@ void ContactSensor::finish(double dt, const std::vector<Eigen::Vector3d>& p_W_fo
     out.in_contact = s.normal_impulse > 0.0;
     out.f_W = s.impulse_W / dt;
     out.tau_W_foot = (s.moment_W_o - p_W_foot[f].cross(s.impulse_W)) / dt;
-    out.p_W_cop = out.in_contact ? Eigen::Vector3d(s.normal_weighted_point / s.normal_impulse) : Eigen::Vector3d::Zero();
+    out.p_W_cop =
+        out.in_contact ? Eigen::Vector3d(s.normal_weighted_point / s.normal_impulse) : Eigen::Vector3d::Zero();
   }
 }
 

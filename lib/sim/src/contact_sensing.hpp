@@ -3,11 +3,10 @@
 // summed over one step: foot wrenches and centres of pressure, and whether a
 // link other than a foot touches the ground.
 
-#include "dcmstress/sim/robot_state.hpp"
-
 #include <Eigen/Core>
-
 #include <vector>
+
+#include "dcmstress/sim/robot_state.hpp"
 
 class btCollisionDispatcher;
 class btCollisionObject;
@@ -31,9 +30,9 @@ class ContactSensor {
 
  private:
   struct Sums {
-    Eigen::Vector3d impulse_W = Eigen::Vector3d::Zero();    // Ns
-    Eigen::Vector3d moment_W_o = Eigen::Vector3d::Zero();   // Nms about the world origin
-    double normal_impulse = 0.0;                            // Ns
+    Eigen::Vector3d impulse_W = Eigen::Vector3d::Zero();              // Ns
+    Eigen::Vector3d moment_W_o = Eigen::Vector3d::Zero();             // Nms about the world origin
+    double normal_impulse = 0.0;                                      // Ns
     Eigen::Vector3d normal_weighted_point = Eigen::Vector3d::Zero();  // Ns m
   };
   std::vector<int> foot_of_segment_;

@@ -1,21 +1,20 @@
 #pragma once
 // The fall rules of FallConfig, evaluated after a step.
 
-#include "dcmstress/sim/fall.hpp"
-#include "dcmstress/sim/sim_config.hpp"
-
 #include <Eigen/Core>
-
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "dcmstress/sim/fall.hpp"
+#include "dcmstress/sim/sim_config.hpp"
+
 namespace dcmstress::sim {
 
 struct FallCheckInput {
-  double t = 0.0;                         // s
-  std::string touching_link;              // a non-foot link touching the ground; empty if none
-  double pelvis_height = 0.0;             // m; z of the base link origin
+  double t = 0.0;                                        // s
+  std::string touching_link;                             // a non-foot link touching the ground; empty if none
+  double pelvis_height = 0.0;                            // m; z of the base link origin
   Eigen::Vector2d p_W_com_xy = Eigen::Vector2d::Zero();  // m
   std::vector<Eigen::Vector2d> support_points;           // m; footprint corners of the feet in contact
 };

@@ -1,14 +1,13 @@
 #include "robot_description.hpp"
 
-#include "dcmstress/input_error.hpp"
-
 #include <urdf_model/model.h>
 
 #include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
+
+#include "dcmstress/input_error.hpp"
 
 namespace dcmstress::sim {
 namespace {
@@ -67,8 +66,7 @@ class Builder {
     add_collisions(link, segment, X_S_L);
 
     std::vector<urdf::JointSharedPtr> children = link.child_joints;
-    std::sort(children.begin(), children.end(),
-              [](const auto& a, const auto& b) { return a->name < b->name; });
+    std::sort(children.begin(), children.end(), [](const auto& a, const auto& b) { return a->name < b->name; });
     for (const auto& joint : children) {
       const urdf::LinkConstSharedPtr child = urdf_.getLink(joint->child_link_name);
       if (!child) fail("joint '" + joint->name + "'", "its child link '" + joint->child_link_name + "' does not exist");
@@ -82,8 +80,7 @@ class Builder {
           visit(*child, open_moving_segment(*joint, segment, X_S_L * X_L_J), Eigen::Isometry3d::Identity());
           break;
         default:
-          fail("joint '" + joint->name + "'",
-               "this joint type is not supported; allowed: revolute, continuous, fixed");
+          fail("joint '" + joint->name + "'", "this joint type is not supported; allowed: revolute, continuous, fixed");
       }
     }
   }
@@ -176,8 +173,9 @@ class Builder {
       }
       s.mass = sum.mass;
       const Eigen::Vector3d p_S_com = sum.first_moment / sum.mass;
-      const Eigen::Matrix3d I_com = sum.inertia_origin - sum.mass * (p_S_com.squaredNorm() * Eigen::Matrix3d::Identity() -
-                                                                     p_S_com * p_S_com.transpose());
+      const Eigen::Matrix3d I_com =
+          sum.inertia_origin -
+          sum.mass * (p_S_com.squaredNorm() * Eigen::Matrix3d::Identity() - p_S_com * p_S_com.transpose());
       Eigen::Matrix3d R_S_com = Eigen::Matrix3d::Identity();
       Eigen::Vector3d principal = I_com.diagonal();
       if (I_com(0, 1) != 0.0 || I_com(0, 2) != 0.0 || I_com(1, 2) != 0.0) {

@@ -5,7 +5,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <map>
 #include <string>
 #include <string_view>
@@ -29,17 +28,17 @@ struct CollisionPrimitive {
 /// Links rigidly attached to one another. The segment frame is the frame of
 /// its first link (the child of the moving joint, or the root link).
 struct Segment {
-  std::string link;                // URDF link whose frame is the segment frame
-  int parent = -1;                 // parent segment; -1 for the base
+  std::string link;                                                  // URDF link whose frame is the segment frame
+  int parent = -1;                                                   // parent segment; -1 for the base
   Eigen::Isometry3d X_parent_joint = Eigen::Isometry3d::Identity();  // joint frame at zero angle,
                                                                      // in the parent segment frame
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, in the segment (= joint) frame
-  bool limited = false;            // false for continuous joints
-  double lower = 0.0;              // rad
-  double upper = 0.0;              // rad
-  double effort = 0.0;             // Nm
-  double mass = 0.0;               // kg, > 0
-  Eigen::Isometry3d X_segment_com = Eigen::Isometry3d::Identity();  // principal axes at the CoM
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();                   // unit, in the segment (= joint) frame
+  bool limited = false;                                              // false for continuous joints
+  double lower = 0.0;                                                // rad
+  double upper = 0.0;                                                // rad
+  double effort = 0.0;                                               // Nm
+  double mass = 0.0;                                                 // kg, > 0
+  Eigen::Isometry3d X_segment_com = Eigen::Isometry3d::Identity();   // principal axes at the CoM
   Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();       // kg m^2, about X_segment_com
   std::vector<CollisionPrimitive> shapes;
 };
@@ -50,7 +49,7 @@ struct LinkPlacement {
 };
 
 struct RobotDescription {
-  std::vector<Segment> segments;     // depth-first pre-order; segment i > 0 is Bullet link i - 1
+  std::vector<Segment> segments;         // depth-first pre-order; segment i > 0 is Bullet link i - 1
   std::vector<std::string> joint_names;  // joint i moves segment i + 1
   std::map<std::string, LinkPlacement, std::less<>> links;
   std::map<std::string, std::vector<CollisionPrimitive>, std::less<>> link_collisions;  // per URDF link

@@ -1,14 +1,5 @@
 #include "dcmstress/sim/simulator.hpp"
 
-#include "bullet_convert.hpp"
-#include "bullet_world.hpp"
-#include "contact_sensing.hpp"
-#include "fall_detection.hpp"
-#include "robot_description.hpp"
-#include "state_mapping.hpp"
-
-#include "dcmstress/input_error.hpp"
-
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -17,6 +8,14 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+
+#include "bullet_convert.hpp"
+#include "bullet_world.hpp"
+#include "contact_sensing.hpp"
+#include "dcmstress/input_error.hpp"
+#include "fall_detection.hpp"
+#include "robot_description.hpp"
+#include "state_mapping.hpp"
 
 namespace dcmstress::sim {
 namespace {

@@ -1,15 +1,14 @@
 #include "state_mapping.hpp"
 
-#include "bullet_convert.hpp"
-
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include <cassert>
 
+#include "bullet_convert.hpp"
+
 namespace dcmstress::sim {
 
-void write_state(const RobotDescription& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                 btMultiBody& body) {
+void write_state(const RobotDescription& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& v, btMultiBody& body) {
   const int n = static_cast<int>(robot.joint_names.size());
   assert(q.size() == 7 + n && v.size() == 6 + n);
   const Eigen::Isometry3d& X_base_com = robot.segments.front().X_segment_com;

@@ -2,12 +2,11 @@
 // The shared-convention state (base = root link frame) to and from Bullet's
 // state (base = the base's principal CoM frame, pitfall 8).
 
-#include "robot_description.hpp"
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <vector>
+
+#include "robot_description.hpp"
 
 class btMultiBody;
 
@@ -15,8 +14,7 @@ namespace dcmstress::sim {
 
 /// Sets base pose and twist and the joint coordinates; the caller then runs
 /// forward kinematics and updates the colliders (pitfall 11).
-void write_state(const RobotDescription& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                 btMultiBody& body);
+void write_state(const RobotDescription& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& v, btMultiBody& body);
 
 /// q (7 + n) and v (6 + n) in the shared conventions.
 void read_state(const RobotDescription& robot, const btMultiBody& body, Eigen::VectorXd& q, Eigen::VectorXd& v);

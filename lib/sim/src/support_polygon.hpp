@@ -2,7 +2,6 @@
 // Planar convex hulls for the support polygon of the feet in contact.
 
 #include <Eigen/Core>
-
 #include <vector>
 
 namespace dcmstress::sim {

@@ -18,8 +18,8 @@ std::string_view to_string(FallReason reason);
 /// The first fall of an episode.
 struct Fall {
   FallReason reason = FallReason::kPelvisLow;
-  double t = 0.0;     // s; simulation time at the end of the step that detected it
-  std::string link;   // the link that touched the ground (kNonFootContact only)
+  double t = 0.0;    // s; simulation time at the end of the step that detected it
+  std::string link;  // the link that touched the ground (kNonFootContact only)
 };
 
 }  // namespace dcmstress::sim

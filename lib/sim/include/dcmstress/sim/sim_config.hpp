@@ -3,7 +3,6 @@
 /// Plain configuration of the Bullet simulation (defaults in SI units).
 
 #include <Eigen/Core>
-
 #include <limits>
 #include <string>
 #include <vector>
@@ -18,22 +17,22 @@ enum class ContactSolver {
 
 /// When an episode counts as fallen; checked after every step.
 struct FallConfig {
-  double pelvis_min_height = 0.6;  // m; the pelvis origin below this height is a fall (-inf disables)
+  double pelvis_min_height = 0.6;            // m; the pelvis origin below this height is a fall (-inf disables)
   double com_max_distance_to_support = 0.3;  // m; horizontal CoM distance outside the support
                                              // polygon of the feet in contact (+inf disables)
 };
 
 struct SimConfig {
-  double dt = 1e-3;             // s; one step(), torques held over it
-  int substeps = 1;             // Bullet steps of dt / substeps per step()
+  double dt = 1e-3;  // s; one step(), torques held over it
+  int substeps = 1;  // Bullet steps of dt / substeps per step()
   ContactSolver solver = ContactSolver::kMlcpDantzig;
-  int solver_iterations = 10;   // iterations of the sequential-impulse solver (also the MLCP fallback)
-  double global_cfm = 1e-9;     // constraint force mixing; the MLCP needs >= 1e-9 (bullet-notes pitfall 10)
+  int solver_iterations = 10;  // iterations of the sequential-impulse solver (also the MLCP fallback)
+  double global_cfm = 1e-9;    // constraint force mixing; the MLCP needs >= 1e-9 (bullet-notes pitfall 10)
   // Coulomb coefficients; Bullet's contact uses the product of the two bodies'
   // coefficients (foot_friction * ground_friction for a foot on the ground).
-  double foot_friction = 0.9;   // the foot soles
-  double ground_friction = 1.0; // the ground
-  double link_friction = 0.5;   // every other link
+  double foot_friction = 0.9;                                  // the foot soles
+  double ground_friction = 1.0;                                // the ground
+  double link_friction = 0.5;                                  // every other link
   std::vector<std::string> foot_links = {"l_foot", "r_foot"};  // each with exactly one box collision
   bool foot_foot_collision = false;  // let the feet collide with each other (no other self-collision)
   bool fixed_base = false;           // pin the base in place (cross-validation tests)

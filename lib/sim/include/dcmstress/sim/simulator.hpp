@@ -3,19 +3,18 @@
 /// TORO (or any URDF tree of revolute joints on a floating base) in Bullet's
 /// Featherstone engine. Bullet stays behind this interface: only Eigen types.
 
-#include "dcmstress/sim/fall.hpp"
-#include "dcmstress/sim/perturbation.hpp"
-#include "dcmstress/sim/robot_state.hpp"
-#include "dcmstress/sim/sim_config.hpp"
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "dcmstress/sim/fall.hpp"
+#include "dcmstress/sim/perturbation.hpp"
+#include "dcmstress/sim/robot_state.hpp"
+#include "dcmstress/sim/sim_config.hpp"
 
 namespace urdf {
 class ModelInterface;
@@ -68,8 +67,8 @@ class Simulator {
   /// Pose of a URDF link frame in the world. @throws dcmstress::InputError
   /// for an unknown link.
   Eigen::Isometry3d link_pose(std::string_view link) const;
-  Eigen::Vector3d p_W_com() const;             // m
-  Eigen::Vector3d linear_momentum_W() const;   // Ns
+  Eigen::Vector3d p_W_com() const;            // m
+  Eigen::Vector3d linear_momentum_W() const;  // Ns
 
   /// The first fall since reset, if any.
   const std::optional<Fall>& fall() const;
