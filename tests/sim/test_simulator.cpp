@@ -212,6 +212,7 @@ TEST_CASE("free fall accelerates the whole robot at g", "[sim][simulator]") {
   CHECK(drop == Approx(0.5 * 9.81 * t * (t + 1e-3)).epsilon(1e-9));  // semi-implicit Euler
   CHECK_FALSE(sim.fall());
   CHECK_FALSE(sim.sense().feet[0].in_contact);
+  CHECK(sim.sense().feet[0].num_points == 0);
 }
 
 TEST_CASE("a push changes the linear momentum by its impulse", "[sim][simulator]") {

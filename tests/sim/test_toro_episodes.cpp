@@ -68,6 +68,8 @@ TEST_CASE("TORO stands 10 s on both feet; the feet slip less than 2 mm", "[sim][
   REQUIRE(s.feet.size() == 2);
   CHECK(s.feet[0].in_contact);
   CHECK(s.feet[1].in_contact);
+  CHECK(s.feet[0].num_points == 4);  // the sole's corners
+  CHECK(s.feet[1].num_points == 4);
   CHECK((s.feet[0].f_W + s.feet[1].f_W - Eigen::Vector3d(0.0, 0.0, weight)).norm() < 0.01 * weight);
   CHECK(inside_footprint(s.feet[0].p_W_cop, simulator.link_pose("l_foot") * Eigen::Translation3d(0.04, 0.0, -0.08)));
   CHECK(inside_footprint(s.feet[1].p_W_cop, simulator.link_pose("r_foot") * Eigen::Translation3d(0.04, 0.0, -0.08)));

@@ -19,6 +19,7 @@ void ContactSensor::begin_step() {
 
 int ContactSensor::accumulate(const btCollisionDispatcher& dispatcher, const btCollisionObject& ground) {
   int touching = -1;
+  for (Sums& s : sums_) s.points_last_substep = 0;
   const int num_manifolds = dispatcher.getNumManifolds();
   for (int m = 0; m < num_manifolds; ++m) {
     const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
@@ -46,6 +47,7 @@ int ContactSensor::accumulate(const btCollisionDispatcher& dispatcher, const btC
       s.moment_W_o += p_W.cross(impulse);
       s.normal_impulse += normal;
       s.normal_weighted_point += normal * p_W;
+      if (normal > 0.0) ++s.points_last_substep;
     }
   }
   return touching;
@@ -58,6 +60,7 @@ void ContactSensor::finish(double dt, const std::vector<Eigen::Vector3d>& p_W_fo
     const Sums& s = sums_[f];
     FootContact& out = feet[f];
     out.in_contact = s.normal_impulse > 0.0;
+    out.num_points = s.points_last_substep;
     out.f_W = s.impulse_W / dt;
     out.tau_W_foot = (s.moment_W_o - p_W_foot[f].cross(s.impulse_W)) / dt;
     out.p_W_cop =

@@ -21,7 +21,8 @@ class ContactSensor {
   /// Clears the sums of the previous step.
   void begin_step();
 
-  /// Adds the contact impulses of the substep just solved. Returns the segment
+  /// Adds the contact impulses of the substep just solved (and counts its
+  /// points). Returns the segment
   /// of a non-foot link touching the ground, -1 if there is none.
   int accumulate(const btCollisionDispatcher& dispatcher, const btCollisionObject& ground);
 
@@ -33,6 +34,7 @@ class ContactSensor {
     Eigen::Vector3d impulse_W = Eigen::Vector3d::Zero();              // Ns
     Eigen::Vector3d moment_W_o = Eigen::Vector3d::Zero();             // Nms about the world origin
     double normal_impulse = 0.0;                                      // Ns
+    int points_last_substep = 0;
     Eigen::Vector3d normal_weighted_point = Eigen::Vector3d::Zero();  // Ns m
   };
   std::vector<int> foot_of_segment_;
