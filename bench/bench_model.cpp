@@ -24,7 +24,7 @@ struct MeasuredState {
     l_sole = *model.find_frame("l_sole");
     r_sole = *model.find_frame("r_sole");
     torso = *model.find_frame("torso");
-    q = nominal_stance(model, {l_sole, r_sole, *model.find_joint("l_knee"), *model.find_joint("r_knee"), 1.30, 0.226});
+    q = nominal_stance(model, {l_sole, r_sole, *model.find_joint("l_knee"), *model.find_joint("r_knee"), 1.30, 0.226, {}});
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> unit(-0.5, 0.5);
     v.resize(model.nv());

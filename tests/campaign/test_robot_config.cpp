@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -72,6 +73,7 @@ TEST_CASE("TORO's robot folder loads into plain structs") {
   CHECK(config.stance.com_height == Approx(0.87));
   CHECK(config.stance.step_width == Approx(0.226));
   CHECK(config.stance.left_knee == "l_knee");
+  CHECK(config.stance.posture == std::vector<std::pair<std::string, double>>{{"l_arm_j4", 0.3}, {"r_arm_j4", 0.3}});
   CHECK(config.step_limits.x == Approx(0.20));
   CHECK(config.step_limits.y == Approx(0.15));
   CHECK(config.step_limits.min_foot_distance == Approx(0.18));
@@ -114,6 +116,10 @@ TEST_CASE("robot.toml errors name the file, the line and the key") {
     CHECK_THAT(parse_error(text), Contains(file + ":" + std::to_string(line_of(text, "step_width =")) +
                                            ": stance.step_width: expected a number") &&
                                       Contains("got a string"));
+  }
+  SECTION("a posture angle that is not a number") {
+    CHECK_THAT(parse_error(toro_toml_with("l_arm_j4 = 0.3", "l_arm_j4 = \"bent\"")),
+               Contains("stance.posture.l_arm_j4: expected a number"));
   }
   SECTION("a boolean given as a number") {
     CHECK_THAT(parse_error(toro_toml_with("foot_foot_collision = true", "foot_foot_collision = 1")),
@@ -158,6 +164,12 @@ TEST_CASE("robot.toml names checked against the URDF are errors naming the key")
     const auto model = build_robot_model(config);
     CHECK_THAT(input_error_message([&] { robot_nominal_stance(model, config); }),
                Contains("stance.right_knee") && Contains("'r_kne'"));
+  }
+  SECTION("an unknown posture joint") {
+    const RobotConfig config = parse_robot_config(toro_toml_with("r_arm_j4 = 0.3", "r_arm_j9 = 0.3"), file, kToro);
+    const auto model = build_robot_model(config);
+    CHECK_THAT(input_error_message([&] { robot_nominal_stance(model, config); }),
+               Contains("stance.posture.r_arm_j9") && Contains("no revolute or continuous joint 'r_arm_j9'"));
   }
   SECTION("a DCM height far from the stance's CoM height") {
     const RobotConfig config = parse_robot_config(toro_toml_with("com_height = 0.87", "com_height = 0.95"), file, kToro);

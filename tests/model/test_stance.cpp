@@ -12,7 +12,7 @@ namespace {
 
 StanceSpec toro_stance(const Model& model, double knee_bend, double step_width) {
   return StanceSpec{*model.find_frame("l_sole"), *model.find_frame("r_sole"), *model.find_joint("l_knee"),
-                    *model.find_joint("r_knee"), knee_bend, step_width};
+                    *model.find_joint("r_knee"), knee_bend, step_width, {}};
 }
 
 }  // namespace
@@ -52,6 +52,27 @@ TEST_CASE("TORO's nominal stance of robot.toml puts the CoM at the DCM height") 
   forward_kinematics(model, data, q);
   center_of_mass(model, data);
   CHECK(data.p_W_com.z() == Approx(0.87).margin(0.005));
+}
+
+TEST_CASE("the posture sets joints off the legs") {
+  const Model model = test::load_toro();
+  StanceSpec spec = toro_stance(model, 1.30, 0.226);
+  const int elbow = *model.find_joint("l_arm_j4");
+  spec.posture = {{elbow, 0.3}};
+  const Eigen::VectorXd q = nominal_stance(model, spec);
+  CHECK(q[7 + elbow] == 0.3);
+  Data data(model);
+  forward_kinematics(model, data, q);
+  center_of_mass(model, data);
+  CHECK(std::abs(data.p_W_com.x()) < 1e-9);
+  CHECK(frame_pose(model, data, spec.left_sole).translation().norm() == Approx(0.113));
+}
+
+TEST_CASE("a posture joint on a leg is an InputError") {
+  const Model model = test::load_toro();
+  StanceSpec spec = toro_stance(model, 1.30, 0.226);
+  spec.posture = {{*model.find_joint("r_hip_pitch"), 0.3}};
+  CHECK_THROWS_WITH(nominal_stance(model, spec), Catch::Matchers::Contains("posture joint 'r_hip_pitch' is on a leg"));
 }
 
 TEST_CASE("an unreachable stance is an InputError") {

@@ -76,12 +76,13 @@ RobotConfig parse_robot_config(const std::string& toml_text, const std::filesyst
   config.feet.left = read_foot(feet.table("left", foot_keys));
   config.feet.right = read_foot(feet.table("right", foot_keys));
 
-  StrictTomlTable stance = root.table("stance", {"knee_bend", "com_height", "step_width", "left_knee", "right_knee"});
+  StrictTomlTable stance = root.table("stance", {"knee_bend", "com_height", "step_width", "left_knee", "right_knee", "posture"});
   config.stance.knee_bend = stance.number("knee_bend", 0.0, std::numbers::pi, "rad");
   config.stance.com_height = stance.number("com_height", 0.0, 3.0, "m", true);
   config.stance.step_width = stance.number("step_width", 0.0, 2.0, "m", true);
   config.stance.left_knee = stance.string("left_knee");
   config.stance.right_knee = stance.string("right_knee");
+  config.stance.posture = stance.named_numbers("posture", -2.0 * std::numbers::pi, 2.0 * std::numbers::pi, "rad");
 
   StrictTomlTable limits = root.table("step_limits", {"x", "y", "min_foot_distance"});
   config.step_limits.x = limits.number("x", 0.0, 1.0, "m", true);

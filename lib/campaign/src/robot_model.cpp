@@ -39,7 +39,7 @@ model::Model build_robot_model(const RobotConfig& config) {
 }
 
 model::StanceSpec stance_spec(const model::Model& model, const RobotConfig& config) {
-  const auto joint = [&](const std::string& name, const char* key) {
+  const auto joint = [&](const std::string& name, const std::string& key) {
     const auto index = model.find_joint(name);
     if (!index) {
       throw InputError(config.file.string() + ": " + key + ": the URDF " + config.urdf.string() +
@@ -54,6 +54,9 @@ model::StanceSpec stance_spec(const model::Model& model, const RobotConfig& conf
   spec.right_knee = joint(config.stance.right_knee, "stance.right_knee");
   spec.knee_bend = config.stance.knee_bend;
   spec.step_width = config.stance.step_width;
+  for (const auto& [name, position] : config.stance.posture) {
+    spec.posture.emplace_back(joint(name, "stance.posture." + name), position);
+  }
   return spec;
 }
 

@@ -173,4 +173,19 @@ std::vector<Eigen::Vector2d> StrictTomlTable::points(std::string_view key, std::
   return out;
 }
 
+std::vector<std::pair<std::string, double>> StrictTomlTable::named_numbers(std::string_view key, double lower,
+                                                                          double upper, std::string_view unit) {
+  const toml::node& node = required(key);
+  const toml::table* table = node.as_table();
+  if (!table) {
+    fail(key, &node, "expected a table of numbers in " + range_text(lower, upper, unit, false) + ", got " + type_name(node));
+  }
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& [name, value] : *table) {
+    out.emplace_back(name.str(), checked_number(std::string(key) + "." + std::string(name.str()), value, lower, upper,
+                                                unit, false));
+  }
+  return out;
+}
+
 }  // namespace dcmstress::campaign

@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -40,6 +41,10 @@ class StrictTomlTable {
   /// A required array of at least `min_points` [x, y] pairs, each coordinate in [lower, upper].
   std::vector<Eigen::Vector2d> points(std::string_view key, std::size_t min_points, double lower, double upper,
                                       std::string_view unit);
+
+  /// A required table of numbers with free keys (e.g. joint names), each in [lower, upper].
+  std::vector<std::pair<std::string, double>> named_numbers(std::string_view key, double lower, double upper,
+                                                            std::string_view unit);
 
   /// "file:line: key", for the messages of later checks of a value.
   std::string where(std::string_view key) const;

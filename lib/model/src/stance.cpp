@@ -63,6 +63,13 @@ Eigen::VectorXd nominal_stance(const Model& model, const StanceSpec& spec) {
 
   Data data(model);
   Eigen::VectorXd q = neutral_configuration(model);
+  for (const auto& [joint, position] : spec.posture) {
+    if (on_leg(free_joints, joint) || joint == spec.left_knee || joint == spec.right_knee) {
+      throw InputError("nominal stance: posture joint '" + model.joint_names()[static_cast<std::size_t>(joint)] +
+                       "' is on a leg; the stance solves the legs (set the knees with the knee bend)");
+    }
+    q[7 + joint] = position;
+  }
   forward_kinematics(model, data, q);
   const Eigen::Vector3d p_W_mid =
       0.5 * (frame_pose(model, data, spec.left_sole).translation() + frame_pose(model, data, spec.right_sole).translation());

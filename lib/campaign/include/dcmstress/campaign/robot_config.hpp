@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -35,6 +36,8 @@ struct StanceConfig {
   double step_width = 0.226;    ///< m, lateral distance of the foot centres
   std::string left_knee = "l_knee";   ///< URDF joint held at knee_bend
   std::string right_knee = "r_knee";  ///< URDF joint held at knee_bend
+  /// rad, (URDF joint, position) of joints off the legs; the others off the legs are at zero
+  std::vector<std::pair<std::string, double>> posture;
 };
 
 /// Kinematic limits of the adjusted step, in the stance foot's sole frame.
