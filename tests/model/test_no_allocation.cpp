@@ -1,7 +1,9 @@
 // The per-tick calls of lib/model allocate nothing. This executable compiles
 // the lib/model sources itself with EIGEN_RUNTIME_NO_MALLOC and assertions on
 // (tests/model/CMakeLists.txt), so any Eigen heap allocation aborts, and it
-// replaces the global operator new with a counting one for the rest.
+// replaces the global operator new with a counting one for the rest (not
+// under AddressSanitizer, which owns operator new; there Eigen's guard alone
+// checks).
 
 #include <atomic>
 #include <cstdlib>
@@ -20,6 +22,11 @@
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kCountingNew = false;
+#else
+constexpr bool kCountingNew = true;
 
 void* operator new(std::size_t size) {
   ++g_allocations;
@@ -46,6 +53,7 @@ void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#endif
 
 using namespace dcmstress::model;
 
@@ -87,8 +95,8 @@ TEST_CASE("a control tick of the model allocates nothing") {
 
 TEST_CASE("the allocation guards are live in this executable") {
   const long before = g_allocations.load();
-  auto* probe = new int(3);
-  CHECK(g_allocations.load() == before + 1);
+  int* volatile probe = new int(3);
+  CHECK(g_allocations.load() == before + (kCountingNew ? 1 : 0));
   delete probe;
 #ifndef EIGEN_RUNTIME_NO_MALLOC
   FAIL("EIGEN_RUNTIME_NO_MALLOC is not defined");
