@@ -23,6 +23,7 @@ namespace dcmstress::sim::test {
 
 inline constexpr double kToroKneeBend = 1.30;    // rad, robot.toml [stance] knee_bend
 inline constexpr double kToroStepWidth = 0.226;  // m, robot.toml [stance] step_width
+inline constexpr double kToroElbowBend = 0.3;    // rad, robot.toml [stance] posture of l/r_arm_j4
 
 /// TORO with sole frames (robot.toml [feet] sole_offset) named l_sole, r_sole;
 /// `source_root` is the project's source folder.
@@ -34,14 +35,17 @@ inline model::Model load_toro_model(const std::filesystem::path& source_root = "
   return model::build_model(source_root / "robots/toro/toro.urdf", soles);
 }
 
-/// Both soles flat on the ground, knees bent, CoM above the feet midpoint.
+/// Both soles flat on the ground, knees bent, elbows at robot.toml's posture,
+/// CoM above the feet midpoint.
 inline Eigen::VectorXd toro_nominal_stance(const model::Model& model) {
   const model::StanceSpec spec{*model.find_frame("l_sole"),
                                *model.find_frame("r_sole"),
                                *model.find_joint("l_knee"),
                                *model.find_joint("r_knee"),
                                kToroKneeBend,
-                               kToroStepWidth};
+                               kToroStepWidth,
+                               {{*model.find_joint("l_arm_j4"), kToroElbowBend},
+                                {*model.find_joint("r_arm_j4"), kToroElbowBend}}};
   return model::nominal_stance(model, spec);
 }
 
