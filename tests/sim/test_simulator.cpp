@@ -1,20 +1,21 @@
 // The Simulator on the small test biped: conventions, state round trips,
 // actuation limits, input errors, free fall, pushes and determinism.
 
-#include "dcmstress/sim/simulator.hpp"
+#include <Eigen/Geometry>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <thread>
 
-#include "dcmstress/input_error.hpp"
+#include "dcmstress/sim/simulator.hpp"
 #include "urdf_fixture.hpp"
 
-#include <catch2/catch.hpp>
-
-#include <Eigen/Geometry>
-
-#include <random>
-
 using namespace dcmstress::sim;
-using dcmstress::sim::test::kMiniBiped;
 using dcmstress::sim::test::input_error_message;
+using dcmstress::sim::test::kMiniBiped;
+using dcmstress::sim::test::kSled;
 using dcmstress::sim::test::load_urdf;
 using dcmstress::sim::test::standing_q;
 
@@ -26,9 +27,7 @@ SimConfig zero_gravity() {
   return config;
 }
 
-Eigen::Isometry3d translation(double x, double y, double z) {
-  return Eigen::Isometry3d(Eigen::Translation3d(x, y, z));
-}
+Eigen::Isometry3d translation(double x, double y, double z) { return Eigen::Isometry3d(Eigen::Translation3d(x, y, z)); }
 
 Eigen::Isometry3d rot_y(double angle) { return Eigen::Isometry3d(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY())); }
 
@@ -57,8 +56,8 @@ Eigen::Isometry3d base_pose(const Eigen::VectorXd& q) {
 std::vector<Eigen::VectorXd> scripted_episode(Simulator& sim) {
   const int n = sim.num_joints();
   sim.reset(standing_q(n, Eigen::Vector3d(0.0, 0.0, 0.985)), Eigen::VectorXd::Zero(6 + n));
-  sim.add_link_force(LinkForce::from_impulse("pelvis", Eigen::Vector3d(0.05, 0.0, 0.1), Eigen::Vector3d(8.0, 3.0, 0.0),
-                                             0.1, 0.05));
+  sim.add_link_force(
+      LinkForce::from_impulse("pelvis", Eigen::Vector3d(0.05, 0.0, 0.1), Eigen::Vector3d(8.0, 3.0, 0.0), 0.1, 0.05));
   std::vector<Eigen::VectorXd> out;
   for (int k = 0; k < 400; ++k) {
     Eigen::VectorXd tau(n);
@@ -77,8 +76,8 @@ std::vector<Eigen::VectorXd> scripted_episode(Simulator& sim) {
 
 TEST_CASE("joint order: depth-first from the root, child joints by name", "[sim][simulator]") {
   const Simulator sim(*load_urdf(kMiniBiped), SimConfig{});
-  CHECK(sim.joint_names() == std::vector<std::string>{"l_hip_pitch", "l_knee", "l_ankle_pitch", "r_hip_pitch",
-                                                      "r_knee", "r_ankle_pitch"});
+  CHECK(sim.joint_names() ==
+        std::vector<std::string>{"l_hip_pitch", "l_knee", "l_ankle_pitch", "r_hip_pitch", "r_knee", "r_ankle_pitch"});
   CHECK(sim.total_mass() == Approx(25.0).epsilon(1e-12));  // fixed head and massless sole lumped
 }
 
@@ -91,8 +90,8 @@ TEST_CASE("link poses follow the URDF frames at random configurations", "[sim][s
     const Eigen::Isometry3d X_W_base = base_pose(q);
     const Eigen::Isometry3d X_W_lfoot = X_W_base * translation(0, 0.1, -0.1) * rot_y(q[7]) * translation(0, 0, -0.4) *
                                         rot_y(q[8]) * translation(0, 0, -0.4) * rot_y(q[9]);
-    const Eigen::Isometry3d X_W_rshank = X_W_base * translation(0, -0.1, -0.1) * rot_y(q[10]) *
-                                         translation(0, 0, -0.4) * rot_y(q[11]);
+    const Eigen::Isometry3d X_W_rshank =
+        X_W_base * translation(0, -0.1, -0.1) * rot_y(q[10]) * translation(0, 0, -0.4) * rot_y(q[11]);
     const Eigen::Isometry3d X_W_lsole = X_W_lfoot * translation(0.04, 0, -0.08);
     const Eigen::Isometry3d X_W_head =
         X_W_base * translation(0.02, 0, 0.25) * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ());
@@ -213,6 +212,7 @@ TEST_CASE("free fall accelerates the whole robot at g", "[sim][simulator]") {
   CHECK(drop == Approx(0.5 * 9.81 * t * (t + 1e-3)).epsilon(1e-9));  // semi-implicit Euler
   CHECK_FALSE(sim.fall());
   CHECK_FALSE(sim.sense().feet[0].in_contact);
+  CHECK(sim.sense().feet[0].num_points == 0);
 }
 
 TEST_CASE("a push changes the linear momentum by its impulse", "[sim][simulator]") {
@@ -252,6 +252,22 @@ TEST_CASE("equal inputs give bit-identical trajectories; a reset equals a fresh 
   CHECK(touched);  // the episode had ground contact
 }
 
+TEST_CASE("simulators on parallel threads give the sequential trajectories", "[sim][simulator]") {
+  const auto urdf = load_urdf(kMiniBiped);
+  Simulator reference(*urdf, SimConfig{});
+  const std::vector<Eigen::VectorXd> expected = scripted_episode(reference);
+  std::vector<std::vector<Eigen::VectorXd>> results(2);
+  std::vector<std::thread> threads;
+  for (auto& result : results) {
+    threads.emplace_back([&urdf, &result] {
+      Simulator sim(*urdf, SimConfig{});
+      result = scripted_episode(sim);
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  for (const auto& result : results) CHECK(result == expected);
+}
+
 TEST_CASE("a robot without torques collapses and the fall is recorded", "[sim][simulator]") {
   Simulator sim(*load_urdf(kMiniBiped), SimConfig{});
   Eigen::VectorXd q = standing_q(6, Eigen::Vector3d(0.0, 0.0, 0.985));
@@ -261,4 +277,41 @@ TEST_CASE("a robot without torques collapses and the fall is recorded", "[sim][s
   REQUIRE(sim.fall());
   CHECK(sim.fall()->t > 0.0);
   CHECK(sim.fall()->t < 3.0);
+}
+
+TEST_CASE("a robot lying on the ground is a non-foot contact naming a link", "[sim][simulator]") {
+  SimConfig config;
+  config.fall.pelvis_min_height = -std::numeric_limits<double>::infinity();
+  Simulator sim(*load_urdf(kMiniBiped), config);
+  Eigen::VectorXd q = standing_q(6, Eigen::Vector3d(0.0, 0.0, 0.1));  // pelvis box: 0.1 m half depth
+  q.segment<4>(3) = Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitY())).coeffs();
+  sim.reset(q, Eigen::VectorXd::Zero(12));
+  for (int k = 0; k < 20 && !sim.fall(); ++k) sim.step();
+  REQUIRE(sim.fall());
+  CHECK(sim.fall()->reason == FallReason::kNonFootContact);
+  CHECK(sim.fall()->link != "");
+  CHECK(sim.fall()->link != "l_foot");
+  CHECK(sim.fall()->link != "r_foot");
+}
+
+TEST_CASE("sliding friction is the product of the link's and the ground's coefficients", "[sim][simulator]") {
+  SimConfig config;
+  config.foot_links = {"l_foot"};
+  config.link_friction = 0.5;
+  config.ground_friction = 0.8;  // effective 0.4
+  Simulator sim(*load_urdf(kSled), config);
+  const double m = sim.total_mass();
+  const double g = 9.81;
+  const auto pulled = [&](double force_over_weight) {
+    sim.reset(standing_q(1, Eigen::Vector3d(0.0, 0.0, 0.05)), Eigen::VectorXd::Zero(7));
+    for (int k = 0; k < 100; ++k) sim.step();  // settle
+    const double x0 = sim.link_pose("pelvis").translation().x();
+    sim.add_link_force(LinkForce{"pelvis", Eigen::Vector3d::Zero(), Eigen::Vector3d(force_over_weight * m * g, 0, 0),
+                                 sim.time(), 1.0});
+    for (int k = 0; k < 500; ++k) sim.step();
+    return sim.link_pose("pelvis").translation().x() - x0;  // after 0.5 s
+  };
+  CHECK(std::abs(pulled(0.35)) < 1e-4);
+  const double expected = 0.5 * (0.45 - 0.4) * g * 0.5 * 0.5;  // a = (F/m - mu g)
+  CHECK(pulled(0.45) == Approx(expected).epsilon(0.05));
 }

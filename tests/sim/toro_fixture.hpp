@@ -3,6 +3,14 @@
 // and the nominal stance of robots/toro/robot.toml, and the joint-space
 // standing controller (PD about the stance plus lib/model's gravity torques).
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <string>
+
 #include "dcmstress/model/data.hpp"
 #include "dcmstress/model/dynamics.hpp"
 #include "dcmstress/model/kinematics.hpp"
@@ -11,33 +19,33 @@
 #include "dcmstress/model/update.hpp"
 #include "dcmstress/model/urdf_loader.hpp"
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <string>
-
 namespace dcmstress::sim::test {
 
-inline constexpr double kToroKneeBend = 1.25;    // rad, robot.toml [stance] knee_bend
+inline constexpr double kToroKneeBend = 1.30;    // rad, robot.toml [stance] knee_bend
 inline constexpr double kToroStepWidth = 0.226;  // m, robot.toml [stance] step_width
+inline constexpr double kToroElbowBend = 0.3;    // rad, robot.toml [stance] posture of l/r_arm_j4
 
-/// TORO with sole frames (robot.toml [feet] sole_offset) named l_sole, r_sole.
-inline model::Model load_toro_model() {
+/// TORO with sole frames (robot.toml [feet] sole_offset) named l_sole, r_sole;
+/// `source_root` is the project's source folder.
+inline model::Model load_toro_model(const std::filesystem::path& source_root = ".") {
   Eigen::Isometry3d X_foot_sole = Eigen::Isometry3d::Identity();
   X_foot_sole.translation() = Eigen::Vector3d(0.04, 0.0, -0.08);
   const std::array<model::FrameSpec, 2> soles{model::FrameSpec{"l_sole", "l_foot", X_foot_sole},
                                               model::FrameSpec{"r_sole", "r_foot", X_foot_sole}};
-  return model::build_model("robots/toro/toro.urdf", soles);
+  return model::build_model(source_root / "robots/toro/toro.urdf", soles);
 }
 
-/// Both soles flat on the ground, knees bent, CoM above the feet midpoint.
+/// Both soles flat on the ground, knees bent, elbows at robot.toml's posture,
+/// CoM above the feet midpoint.
 inline Eigen::VectorXd toro_nominal_stance(const model::Model& model) {
-  const model::StanceSpec spec{*model.find_frame("l_sole"), *model.find_frame("r_sole"),
-                               *model.find_joint("l_knee"), *model.find_joint("r_knee"), kToroKneeBend,
-                               kToroStepWidth};
+  const model::StanceSpec spec{*model.find_frame("l_sole"),
+                               *model.find_frame("r_sole"),
+                               *model.find_joint("l_knee"),
+                               *model.find_joint("r_knee"),
+                               kToroKneeBend,
+                               kToroStepWidth,
+                               {{*model.find_joint("l_arm_j4"), kToroElbowBend},
+                                {*model.find_joint("r_arm_j4"), kToroElbowBend}}};
   return model::nominal_stance(model, spec);
 }
 
@@ -64,12 +72,19 @@ class StandingController {
     kd_.resize(n);
     for (int j = 0; j < n; ++j) {
       const std::string& name = model.joint_names()[j];
-      const bool leg = name.rfind("l_", 0) == 0 || name.rfind("r_", 0) == 0 ? name.find("arm") == std::string::npos
-                                                                            : false;
+      const bool leg = (name.starts_with("l_") || name.starts_with("r_")) && name.find("_arm_") == std::string::npos;
       const double inertia = data_.M(6 + j, 6 + j);
       kp_[j] = leg ? leg_kp : omega * omega * inertia;
       kd_[j] = std::min(2.0 * std::sqrt(kp_[j] * inertia), inertia / dt);
     }
+    tau_ref_ = torques(q_ref_, Eigen::VectorXd::Zero(model.nv()));
+  }
+
+  /// The PD with the gravity part taken at q_ref, computed once: nothing of
+  /// lib/model runs per tick (for timing the simulator alone).
+  Eigen::VectorXd torques_fixed_feedforward(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+    const int n = model_.n_joints();
+    return tau_ref_ + kp_.cwiseProduct(q_ref_.tail(n) - q.tail(n)) - kd_.cwiseProduct(v.tail(n));
   }
 
   Eigen::VectorXd torques(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
@@ -91,8 +106,9 @@ class StandingController {
   model::FrameId left_sole_;
   model::FrameId right_sole_;
   Eigen::MatrixXd J_;
-  Eigen::VectorXd kp_;  // Nm/rad
-  Eigen::VectorXd kd_;  // Nm s/rad
+  Eigen::VectorXd kp_;       // Nm/rad
+  Eigen::VectorXd kd_;       // Nm s/rad
+  Eigen::VectorXd tau_ref_;  // Nm, the gravity part at q_ref
 };
 
 }  // namespace dcmstress::sim::test

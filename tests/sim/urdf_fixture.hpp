@@ -2,18 +2,18 @@
 // Test helpers: URDF files of the test robots (paths relative to the source
 // root, ctest's working directory).
 
-#include "dcmstress/input_error.hpp"
-
-#include <catch2/catch.hpp>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Core>
-
+#include <catch2/catch.hpp>
 #include <string>
+
+#include "dcmstress/input_error.hpp"
 
 namespace dcmstress::sim::test {
 
 inline constexpr const char* kMiniBiped = "tests/sim/data/mini_biped.urdf";
+inline constexpr const char* kSled = "tests/sim/data/sled.urdf";
 inline constexpr const char* kToro = "robots/toro/toro.urdf";
 
 inline urdf::ModelInterfaceSharedPtr load_urdf(const std::string& path) {

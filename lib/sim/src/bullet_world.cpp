@@ -1,7 +1,5 @@
 #include "bullet_world.hpp"
 
-#include "bullet_convert.hpp"
-
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
@@ -18,6 +16,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
 #include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
 
+#include "bullet_convert.hpp"
+
 namespace dcmstress::sim {
 namespace {
 
@@ -26,7 +26,7 @@ namespace {
 constexpr int kGroundGroup = 1 << 10;
 constexpr int kLinkGroup = 1 << 11;
 constexpr int kFootGroup = 1 << 12;
-constexpr int kInertGroup = 1 << 13;  // colliders of bodies without collision shapes: they meet nothing
+constexpr int kInertGroup = 1 << 13;   // colliders of bodies without collision shapes: they meet nothing
 constexpr double kInertRadius = 1e-3;  // m
 
 constexpr double kShapeMargin = 0.002;        // m; boxes and cylinders keep their outer size
@@ -53,10 +53,9 @@ btCollisionShape* make_primitive(const CollisionPrimitive& p, std::vector<std::u
 
 /// The segment's primitives in one compound, placed relative to its CoM frame.
 btCollisionShape* make_segment_shape(const Segment& s, std::vector<std::unique_ptr<btCollisionShape>>& shapes) {
-  auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false,
-                                                    static_cast<int>(s.shapes.size()));
+  auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, static_cast<int>(s.shapes.size()));
   for (const CollisionPrimitive& p : s.shapes) {
-    compound->addChildShape(to_bt(s.X_segment_com.inverse() * p.X_segment_shape), make_primitive(p, shapes));
+    compound->addChildShape(to_bt(s.X_segment_com.inverse() * p.X_owner_shape), make_primitive(p, shapes));
   }
   shapes.push_back(std::move(compound));
   return shapes.back().get();
@@ -65,15 +64,15 @@ btCollisionShape* make_segment_shape(const Segment& s, std::vector<std::unique_p
 std::unique_ptr<btMultiBody> make_multibody(const RobotDescription& robot, const SimConfig& config) {
   const Segment& base = robot.segments.front();
   const int num_links = static_cast<int>(robot.segments.size()) - 1;
-  auto body = std::make_unique<btMultiBody>(num_links, base.mass, to_bt(base.principal_inertia),
-                                            config.fixed_base, /*canSleep=*/false);
+  auto body = std::make_unique<btMultiBody>(num_links, base.mass, to_bt(base.principal_inertia), config.fixed_base,
+                                            /*canSleep=*/false);
   for (int link = 0; link < num_links; ++link) {
     const Segment& s = robot.segments[link + 1];
     const Segment& parent = robot.segments[s.parent];
     // Bullet's link frames are the principal CoM frames (bullet-notes pitfall 8).
     const Eigen::Isometry3d X_pcom_joint = parent.X_segment_com.inverse() * s.X_parent_joint;
     const Eigen::Isometry3d X_pcom_com = X_pcom_joint * s.X_segment_com;
-    const Eigen::Matrix3d& R_com_S = s.X_segment_com.linear().transpose();
+    const Eigen::Matrix3d R_com_S = s.X_segment_com.linear().transpose();
     const Eigen::Quaterniond rot_parent_to_this(Eigen::Matrix3d(X_pcom_com.linear().transpose()));
     body->setupRevolute(link, s.mass, to_bt(s.principal_inertia), s.parent - 1, to_bt(rot_parent_to_this.normalized()),
                         to_bt(Eigen::Vector3d(R_com_S * s.axis)), to_bt(Eigen::Vector3d(X_pcom_joint.translation())),
@@ -93,7 +92,7 @@ BulletWorld::BulletWorld() = default;
 BulletWorld::~BulletWorld() = default;
 
 std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const SimConfig& config,
-                                         const std::vector<bool>& is_foot) {
+                                         const std::vector<int>& foot_of_segment) {
   auto w = std::make_unique<BulletWorld>();
   w->collision_config = std::make_unique<btDefaultCollisionConfiguration>();
   w->dispatcher = std::make_unique<btCollisionDispatcher>(w->collision_config.get());
@@ -118,7 +117,7 @@ std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const Si
   w->ground = std::make_unique<btCollisionObject>();
   w->ground->setCollisionShape(w->shapes.back().get());
   w->ground->setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0.0, 0.0, -kGroundHalfThickness)));
-  w->ground->setFriction(1.0);
+  w->ground->setFriction(config.ground_friction);
   w->ground->setRestitution(0.0);
   w->ground->setRollingFriction(0.0);
   w->ground->setSpinningFriction(0.0);
@@ -132,19 +131,20 @@ std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const Si
     const int link = static_cast<int>(s) - 1;
     auto collider = std::make_unique<btMultiBodyLinkCollider>(w->body.get(), link);
     const bool inert = robot.segments[s].shapes.empty();
+    const bool foot = foot_of_segment[s] >= 0;
     if (inert) {
       w->shapes.push_back(std::make_unique<btSphereShape>(kInertRadius));
       collider->setCollisionShape(w->shapes.back().get());
     } else {
       collider->setCollisionShape(make_segment_shape(robot.segments[s], w->shapes));
     }
-    collider->setFriction(is_foot[s] ? config.foot_friction : config.link_friction);
+    collider->setFriction(foot ? config.foot_friction : config.link_friction);
     collider->setRestitution(0.0);
     collider->setRollingFriction(0.0);
     collider->setSpinningFriction(0.0);
     collider->setActivationState(DISABLE_DEACTIVATION);
-    const int group = inert ? kInertGroup : is_foot[s] ? kFootGroup : kLinkGroup;
-    const int mask = inert ? 0 : kGroundGroup | (is_foot[s] && config.foot_foot_collision ? kFootGroup : 0);
+    const int group = inert ? kInertGroup : foot ? kFootGroup : kLinkGroup;
+    const int mask = inert ? 0 : kGroundGroup | (foot && config.foot_foot_collision ? kFootGroup : 0);
     w->world->addCollisionObject(collider.get(), group, mask);
     if (link < 0) {
       w->body->setBaseCollider(collider.get());

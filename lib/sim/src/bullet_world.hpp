@@ -2,12 +2,11 @@
 // One Bullet Featherstone world holding the robot and the ground; built fresh
 // for every episode (a reused world is not deterministic in Bullet 3.24).
 
-#include "robot_description.hpp"
-
-#include "dcmstress/sim/sim_config.hpp"
-
 #include <memory>
 #include <vector>
+
+#include "dcmstress/sim/sim_config.hpp"
+#include "robot_description.hpp"
 
 class btBroadphaseInterface;
 class btCollisionDispatcher;
@@ -43,9 +42,10 @@ struct BulletWorld {
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 };
 
-/// `is_foot[s]` marks the segments that are feet (collision groups: feet meet
-/// the ground and, if configured, each other; other links meet only the ground).
+/// `foot_of_segment[s]` >= 0 marks the segments that are feet (collision
+/// groups: feet meet the ground and, if configured, each other; other links
+/// meet only the ground).
 std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const SimConfig& config,
-                                         const std::vector<bool>& is_foot);
+                                         const std::vector<int>& foot_of_segment);
 
 }  // namespace dcmstress::sim

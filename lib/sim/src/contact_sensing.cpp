@@ -1,12 +1,12 @@
 #include "contact_sensing.hpp"
 
-#include "bullet_convert.hpp"
-
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <utility>
+
+#include "bullet_convert.hpp"
 
 namespace dcmstress::sim {
 
@@ -19,6 +19,7 @@ void ContactSensor::begin_step() {
 
 int ContactSensor::accumulate(const btCollisionDispatcher& dispatcher, const btCollisionObject& ground) {
   int touching = -1;
+  for (Sums& s : sums_) s.points_last_substep = 0;
   const int num_manifolds = dispatcher.getNumManifolds();
   for (int m = 0; m < num_manifolds; ++m) {
     const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
@@ -37,15 +38,16 @@ int ContactSensor::accumulate(const btCollisionDispatcher& dispatcher, const btC
         continue;
       }
       const double normal = pt.getAppliedImpulse();
-      const Eigen::Vector3d impulse =
-          sign * (normal * to_eigen(pt.m_normalWorldOnB) + pt.m_appliedImpulseLateral1 * to_eigen(pt.m_lateralFrictionDir1) +
-                  pt.m_appliedImpulseLateral2 * to_eigen(pt.m_lateralFrictionDir2));
+      const Eigen::Vector3d impulse = sign * (normal * to_eigen(pt.m_normalWorldOnB) +
+                                              pt.m_appliedImpulseLateral1 * to_eigen(pt.m_lateralFrictionDir1) +
+                                              pt.m_appliedImpulseLateral2 * to_eigen(pt.m_lateralFrictionDir2));
       const Eigen::Vector3d p_W = to_eigen(ground_is_b ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
       Sums& s = sums_[foot];
       s.impulse_W += impulse;
       s.moment_W_o += p_W.cross(impulse);
       s.normal_impulse += normal;
       s.normal_weighted_point += normal * p_W;
+      if (normal > 0.0) ++s.points_last_substep;
     }
   }
   return touching;
@@ -58,9 +60,11 @@ void ContactSensor::finish(double dt, const std::vector<Eigen::Vector3d>& p_W_fo
     const Sums& s = sums_[f];
     FootContact& out = feet[f];
     out.in_contact = s.normal_impulse > 0.0;
+    out.num_points = s.points_last_substep;
     out.f_W = s.impulse_W / dt;
     out.tau_W_foot = (s.moment_W_o - p_W_foot[f].cross(s.impulse_W)) / dt;
-    out.p_W_cop = out.in_contact ? Eigen::Vector3d(s.normal_weighted_point / s.normal_impulse) : Eigen::Vector3d::Zero();
+    out.p_W_cop =
+        out.in_contact ? Eigen::Vector3d(s.normal_weighted_point / s.normal_impulse) : Eigen::Vector3d::Zero();
   }
 }
 

@@ -3,11 +3,10 @@
 // summed over one step: foot wrenches and centres of pressure, and whether a
 // link other than a foot touches the ground.
 
-#include "dcmstress/sim/robot_state.hpp"
-
 #include <Eigen/Core>
-
 #include <vector>
+
+#include "dcmstress/sim/robot_state.hpp"
 
 class btCollisionDispatcher;
 class btCollisionObject;
@@ -22,7 +21,8 @@ class ContactSensor {
   /// Clears the sums of the previous step.
   void begin_step();
 
-  /// Adds the contact impulses of the substep just solved. Returns the segment
+  /// Adds the contact impulses of the substep just solved (and counts its
+  /// points). Returns the segment
   /// of a non-foot link touching the ground, -1 if there is none.
   int accumulate(const btCollisionDispatcher& dispatcher, const btCollisionObject& ground);
 
@@ -31,9 +31,10 @@ class ContactSensor {
 
  private:
   struct Sums {
-    Eigen::Vector3d impulse_W = Eigen::Vector3d::Zero();    // Ns
-    Eigen::Vector3d moment_W_o = Eigen::Vector3d::Zero();   // Nms about the world origin
-    double normal_impulse = 0.0;                            // Ns
+    Eigen::Vector3d impulse_W = Eigen::Vector3d::Zero();              // Ns
+    Eigen::Vector3d moment_W_o = Eigen::Vector3d::Zero();             // Nms about the world origin
+    double normal_impulse = 0.0;                                      // Ns
+    int points_last_substep = 0;
     Eigen::Vector3d normal_weighted_point = Eigen::Vector3d::Zero();  // Ns m
   };
   std::vector<int> foot_of_segment_;

@@ -1,14 +1,13 @@
 #include "robot_description.hpp"
 
-#include "dcmstress/input_error.hpp"
-
 #include <urdf_model/model.h>
 
 #include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
+
+#include "dcmstress/input_error.hpp"
 
 namespace dcmstress::sim {
 namespace {
@@ -67,8 +66,7 @@ class Builder {
     add_collisions(link, segment, X_S_L);
 
     std::vector<urdf::JointSharedPtr> children = link.child_joints;
-    std::sort(children.begin(), children.end(),
-              [](const auto& a, const auto& b) { return a->name < b->name; });
+    std::sort(children.begin(), children.end(), [](const auto& a, const auto& b) { return a->name < b->name; });
     for (const auto& joint : children) {
       const urdf::LinkConstSharedPtr child = urdf_.getLink(joint->child_link_name);
       if (!child) fail("joint '" + joint->name + "'", "its child link '" + joint->child_link_name + "' does not exist");
@@ -82,8 +80,7 @@ class Builder {
           visit(*child, open_moving_segment(*joint, segment, X_S_L * X_L_J), Eigen::Isometry3d::Identity());
           break;
         default:
-          fail("joint '" + joint->name + "'",
-               "this joint type is not supported; allowed: revolute, continuous, fixed");
+          fail("joint '" + joint->name + "'", "this joint type is not supported; allowed: revolute, continuous, fixed");
       }
     }
   }
@@ -92,7 +89,6 @@ class Builder {
     Segment s;
     s.link = joint.child_link_name;
     s.parent = parent;
-    s.joint = joint.name;
     s.X_parent_joint = X_P_J;
     const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
     if (!(axis.norm() > 1e-12)) fail("joint '" + joint.name + "'", "the axis must be a non-zero vector");
@@ -122,7 +118,7 @@ class Builder {
     Eigen::Matrix3d I_c;
     I_c << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     const Eigen::Isometry3d X_S_c = X_S_L * to_isometry(in.origin);
-    const Eigen::Matrix3d& R = X_S_c.linear();
+    const Eigen::Matrix3d R = X_S_c.linear();
     sums_[segment].add(in.mass, X_S_c.translation(), R * I_c * R.transpose());
   }
 
@@ -131,7 +127,7 @@ class Builder {
     for (const auto& collision : link.collision_array) {
       if (!collision || !collision->geometry) continue;
       CollisionPrimitive c;
-      c.X_segment_shape = to_isometry(collision->origin);
+      c.X_owner_shape = to_isometry(collision->origin);
       const urdf::Geometry& g = *collision->geometry;
       switch (g.type) {
         case urdf::Geometry::BOX: {
@@ -162,7 +158,7 @@ class Builder {
         fail("link '" + link.name + "' <collision>", "geometry sizes must be > 0 m");
       }
       in_link.push_back(c);
-      c.X_segment_shape = X_S_L * c.X_segment_shape;
+      c.X_owner_shape = X_S_L * c.X_owner_shape;
       out_.segments[segment].shapes.push_back(c);
     }
   }
@@ -177,8 +173,9 @@ class Builder {
       }
       s.mass = sum.mass;
       const Eigen::Vector3d p_S_com = sum.first_moment / sum.mass;
-      const Eigen::Matrix3d I_com = sum.inertia_origin - sum.mass * (p_S_com.squaredNorm() * Eigen::Matrix3d::Identity() -
-                                                                     p_S_com * p_S_com.transpose());
+      const Eigen::Matrix3d I_com =
+          sum.inertia_origin -
+          sum.mass * (p_S_com.squaredNorm() * Eigen::Matrix3d::Identity() - p_S_com * p_S_com.transpose());
       Eigen::Matrix3d R_S_com = Eigen::Matrix3d::Identity();
       Eigen::Vector3d principal = I_com.diagonal();
       if (I_com(0, 1) != 0.0 || I_com(0, 2) != 0.0 || I_com(1, 2) != 0.0) {

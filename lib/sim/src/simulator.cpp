@@ -1,22 +1,21 @@
 #include "dcmstress/sim/simulator.hpp"
 
-#include "bullet_world.hpp"
-#include "contact_sensing.hpp"
-#include "fall_detection.hpp"
-#include "robot_description.hpp"
-#include "state_mapping.hpp"
-
-#include "bullet_convert.hpp"
-#include "dcmstress/input_error.hpp"
-
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
 
 #include <algorithm>
-#include <array>
 #include <stdexcept>
 #include <string>
+
+#include "bullet_convert.hpp"
+#include "bullet_world.hpp"
+#include "contact_sensing.hpp"
+#include "dcmstress/input_error.hpp"
+#include "fall_detection.hpp"
+#include "robot_description.hpp"
+#include "state_mapping.hpp"
 
 namespace dcmstress::sim {
 namespace {
@@ -25,7 +24,7 @@ void require(bool ok, const std::string& key, const std::string& what) {
   if (!ok) throw InputError("SimConfig." + key + ": " + what);
 }
 
-void validate(const SimConfig& c) {
+SimConfig validated(SimConfig c) {
   require(c.dt > 0.0, "dt", "must be > 0 s, got " + std::to_string(c.dt));
   require(c.substeps >= 1, "substeps", "must be >= 1, got " + std::to_string(c.substeps));
   require(c.solver_iterations >= 1, "solver_iterations", "must be >= 1, got " + std::to_string(c.solver_iterations));
@@ -33,8 +32,10 @@ void validate(const SimConfig& c) {
   require(c.solver != ContactSolver::kMlcpDantzig || c.global_cfm >= 1e-9, "global_cfm",
           "the MLCP (Dantzig) solver needs >= 1e-9, else it falls back on redundant foot contacts");
   require(c.foot_friction >= 0.0, "foot_friction", "must be >= 0");
+  require(c.ground_friction >= 0.0, "ground_friction", "must be >= 0");
   require(c.link_friction >= 0.0, "link_friction", "must be >= 0");
   require(!c.foot_links.empty(), "foot_links", "must name at least one foot link");
+  return c;
 }
 
 /// A foot: its segment and its one box collision, in the foot link frame.
@@ -52,7 +53,7 @@ Foot make_foot(const RobotDescription& robot, const std::string& link) {
   require(shapes.size() == 1 && shapes.front().kind == CollisionPrimitive::Kind::kBox, "foot_links",
           "foot link '" + link + "' must have exactly one <collision>, a box (the sole)");
   require(it->second.segment > 0, "foot_links", "foot link '" + link + "' is rigidly attached to the base");
-  return Foot{link, it->second.segment, shapes.front().X_segment_shape, 0.5 * shapes.front().size};
+  return Foot{link, it->second.segment, shapes.front().X_owner_shape, 0.5 * shapes.front().size};
 }
 
 struct ActiveForce {
@@ -82,20 +83,18 @@ std::vector<int> foot_of_segment(const RobotDescription& robot, const std::vecto
 
 struct Simulator::Impl {
   Impl(const urdf::ModelInterface& urdf, SimConfig c)
-      : config((validate(c), std::move(c))),
+      : config(validated(std::move(c))),
         robot(describe_robot(urdf)),
         feet(make_feet(robot, config)),
-        sensor(foot_of_segment(robot, feet), static_cast<int>(feet.size())) {
-    const std::vector<int> foot = foot_of_segment(robot, feet);
-    is_foot.resize(foot.size());
-    for (std::size_t s = 0; s < foot.size(); ++s) is_foot[s] = foot[s] >= 0;
+        foot_index(foot_of_segment(robot, feet)),
+        sensor(foot_index, static_cast<int>(feet.size())) {
     const int n = static_cast<int>(robot.joint_names.size());
     effort.resize(n);
     for (int i = 0; i < n; ++i) effort[i] = robot.segments[i + 1].effort;
   }
 
   void rebuild(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0) {
-    world = build_world(robot, config, is_foot);
+    world = build_world(robot, config, foot_index);
     write_state(robot, q0, v0, *world->body);
     world->body->forwardKinematics(scratch_rot, scratch_pos);
     world->body->updateCollisionObjectWorldTransforms(scratch_rot, scratch_pos);
@@ -183,7 +182,7 @@ struct Simulator::Impl {
   SimConfig config;
   RobotDescription robot;
   std::vector<Foot> feet;
-  std::vector<bool> is_foot;
+  std::vector<int> foot_index;  // per segment: its foot, -1 if it is none
   ContactSensor sensor;
   Eigen::VectorXd effort;
   std::unique_ptr<BulletWorld> world;
@@ -267,5 +266,10 @@ Eigen::Vector3d Simulator::linear_momentum_W() const {
 }
 
 const std::optional<Fall>& Simulator::fall() const { return impl_->fall; }
+
+int Simulator::solver_fallbacks() const {
+  const auto* mlcp = dynamic_cast<const btMultiBodyMLCPConstraintSolver*>(impl_->world->solver.get());
+  return mlcp != nullptr ? mlcp->getNumFallbacks() : 0;
+}
 
 }  // namespace dcmstress::sim
