@@ -4,7 +4,7 @@
 /// nominal stance); exit status 2 with a message naming the file and key or
 /// element when something is wrong.
 
-#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -34,6 +34,9 @@ LoadedRobot load(const std::filesystem::path& folder) {
   Eigen::VectorXd q_stance = campaign::robot_nominal_stance(model, config);
   return {std::move(config), std::move(model), std::move(q_stance)};
 }
+
+// x, or 0 when it would print as -0.000.
+double printable(double x) { return std::abs(x) < 5e-4 ? 0.0 : x; }
 
 // Length (x) and width (y) of the polygon's bounding box.
 Eigen::Vector2d extent(const std::vector<Eigen::Vector2d>& polygon) {
@@ -86,7 +89,7 @@ std::string info_text(const LoadedRobot& robot) {
     out << "    " << std::setw(2) << k << "  " << std::left << std::setw(24)
         << model.joint_names()[static_cast<std::size_t>(k)] << std::right << std::setprecision(3) << std::setw(11)
         << limits.lower << std::setw(11) << limits.upper << std::setw(11) << limits.velocity << std::setw(11)
-        << limits.effort << std::setw(13) << robot.q_stance[7 + k] << "\n";
+        << limits.effort << std::setw(13) << printable(robot.q_stance[7 + k]) << "\n";
   }
   return out.str();
 }

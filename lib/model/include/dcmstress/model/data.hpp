@@ -31,7 +31,7 @@ struct Data {
   std::vector<Eigen::Vector3d> mc_W_subtree; ///< kg m, first mass moment of each subtree about the W origin
   Eigen::Vector3d p_W_com = Eigen::Vector3d::Zero();  ///< m, centre of mass in W
 
-  // gravity(model, data)
+  // generalized_gravity(model, data)
   Eigen::VectorXd g;  ///< generalized gravity forces dU/dq in the layout of v (size 6 + n)
 
   // inverse_dynamics(model, data, vdot) and nonlinear_effects(model, data)

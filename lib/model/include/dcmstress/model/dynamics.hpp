@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Gravity, the joint-space mass matrix and the centroidal momentum.
+/// Gravity, the joint-space mass matrix (CRBA), inverse dynamics (RNEA),
+/// frame accelerations and the centroidal momentum.
 /// Nothing here allocates.
 
 #include <Eigen/Core>
