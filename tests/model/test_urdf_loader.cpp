@@ -1,3 +1,4 @@
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,27 @@ TEST_CASE("a fixed joint merges its child link into the parent body") {
   const Frame& tool = model.frames()[*model.find_frame("tool")];
   CHECK(tool.body == 1);
   CHECK(tool.X_body_frame.translation().isApprox(Eigen::Vector3d(0.0, 0.0, 0.4)));
+}
+
+TEST_CASE("the joint order follows the joint names, not the order of the URDF elements") {
+  const std::string joints_b_then_a = R"(<robot name="order">
+  <link name="base"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="b_link"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="b2_link"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="a_link"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="zz_b2" type="continuous"><parent link="b_link"/><child link="b2_link"/><axis xyz="0 0 1"/></joint>
+  <joint name="b" type="revolute"><parent link="base"/><child link="b_link"/><axis xyz="1 0 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="a" type="revolute"><parent link="base"/><child link="a_link"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>)";
+  const Model model = build_model_from_xml(joints_b_then_a, "order.urdf");
+  CHECK(model.joint_names() == std::vector<std::string>{"a", "b", "zz_b2"});
+  CHECK(model.bodies()[3].name == "b2_link");
+  CHECK(model.bodies()[3].parent == 2);
+  const JointLimits& continuous = model.joint_limits()[2];
+  CHECK(std::isinf(continuous.lower));
+  CHECK(std::isinf(continuous.upper));
 }
 
 TEST_CASE("malformed URDF is an InputError naming the file, the element and what is wrong") {
