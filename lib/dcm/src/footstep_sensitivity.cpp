@@ -48,9 +48,13 @@ double dcm_footstep_sensitivity(const PhaseCoefficients& c, std::size_t n, const
   const double gs0 = c.gamma_ss0();
   const auto w = [&](std::size_t j) { return waypoint_weight(n, j, k); };
 
-  double ss_next = w(n - 1);  // d xi_SS0[m+1] / d p_k
-  double ds = 0.0;            // d xi_DS0[m] / d p_k
-  for (std::size_t m = n - 1; m-- > i;) {
+  // Boundary values after footstep k do not depend on it, unless k is one of
+  // the last two footsteps, which form the rest point w_{n-1}: start there.
+  const bool in_rest_point = k + 2 >= n;
+  const std::size_t first = in_rest_point ? n - 1 : k + 1;
+  double ss_next = in_rest_point ? w(n - 1) : 0.0;  // d xi_SS0[m+1] / d p_k
+  double ds = 0.0;                                  // d xi_DS0[m] / d p_k
+  for (std::size_t m = first; m-- > i;) {
     ds = a0 * w(m) + b0 * w(m + 1) + g0 * ss_next;
     if (m == i) {
       break;

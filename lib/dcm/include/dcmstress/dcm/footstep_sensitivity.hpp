@@ -27,7 +27,8 @@ std::optional<std::size_t> adjustable_footstep(std::size_t n_footsteps, const Ph
 /// d xi_ref / d p_k at the phase, a scalar s with d xi_ref = s I d p_k
 /// (eqs. (23), (25)), exact for the start and end convention of phase.hpp:
 /// it equals eq. (24) or (26) inside the walk and accounts for the midpoint
-/// waypoints near its ends. O(n) scalar operations, no allocation.
+/// waypoints near its ends. O(k - i) scalar operations (O(n) for the last two
+/// footsteps), no allocation.
 double dcm_footstep_sensitivity(const PhaseCoefficients& c, std::size_t n_footsteps, const Phase& phase,
                                 std::size_t k) noexcept;
 
