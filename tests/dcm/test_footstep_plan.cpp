@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "dcmstress/dcm/footstep_plan.hpp"
+#include "dcmstress/dcm/reference_generator.hpp"
 #include "example_plan.hpp"
 
 using namespace dcmstress::dcm;
@@ -47,4 +48,20 @@ TEST_CASE("yaw_rotation turns the x axis by the yaw") {
   const Eigen::Vector2d x = yaw_rotation(0.5) * Eigen::Vector2d::UnitX();
   CHECK(x.x() == Approx(std::cos(0.5)));
   CHECK(x.y() == Approx(std::sin(0.5)));
+}
+
+TEST_CASE("the touchdown policy moves the reference at touchdown by g0 gs0 (1 - a0) d") {
+  const Timing timing = test::example_timing();
+  FootstepPlan plan = test::example_plan(10);
+  const std::size_t i = 3;
+  const Eigen::Vector3d d(-0.1, 0.04, 0.0);
+  ReferenceGenerator swinging(timing, 16);
+  ReferenceGenerator landed(timing, 16);
+  swinging.update(plan, VrpWaypointOverride{i + 1, plan[i + 1].p_W + d + Eigen::Vector3d(0, 0, timing.dz)});
+  land_footstep(plan, i + 1, plan[i + 1].p_W + d);
+  landed.update(plan);
+  const Eigen::Vector3d jump = landed.evaluate(Phase{i, Support::Double, 0.0}).xi_W -
+                               swinging.evaluate(Phase{i, Support::Single, timing.t_ss}).xi_W;
+  const PhaseCoefficients c(timing);
+  CHECK((jump - c.gamma_ds0() * c.gamma_ss0() * (1.0 - c.alpha_ds0()) * d).norm() < 1e-15);
 }
