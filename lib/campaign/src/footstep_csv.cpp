@@ -116,8 +116,11 @@ dcm::FootstepPlan parse_footstep_csv(std::istream& in, const std::string& source
     }
     dcm::Footstep f;
     f.side = parse_side(cells[0], at);
-    f.p_W << parse_number(cells[1], "x", at), parse_number(cells[2], "y", at), 0.0;
-    f.yaw = parse_number(cells[3], "yaw_deg", at) * std::numbers::pi / 180.0;
+    const double x = parse_number(cells[1], "x", at);
+    const double y = parse_number(cells[2], "y", at);
+    const double yaw_deg = parse_number(cells[3], "yaw_deg", at);
+    f.p_W = Eigen::Vector3d(x, y, 0.0);
+    f.yaw = yaw_deg * std::numbers::pi / 180.0;
     if (!steps.empty() && steps.back().side == f.side) {
       at.fail(std::string("side ") + side_name(f.side) + " repeats the side of the previous footstep; sides must alternate");
     }
