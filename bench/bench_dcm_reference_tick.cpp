@@ -1,8 +1,11 @@
 // One full reference update per 1 kHz control tick, as the controller runs it:
-// planned reference, push recovery solve, reference recomputed from the
-// adjusted footstep with the stumble-adapted VRP waypoint (eq. (28)), and the
-// DCM tracking law (eq. (10)) with the desired contact force. The paper's
-// whole reference generation took 45 us; the target here is 2 us.
+// planned reference, push recovery solve, reference from the adjusted
+// footstep with the stumble-adapted VRP waypoint (eq. (28)), and the DCM
+// tracking law (eq. (10)) with the desired contact force. The paper's whole
+// reference generation took 45 us; the target here is 2 us.
+// Two variants of the adjusted reference: the O(1) linear shift
+// (ReferenceGenerator::evaluate(phase, waypoint)) and the full backward
+// recursion over all footsteps (update(plan, waypoint) + evaluate(phase)).
 #include <benchmark/benchmark.h>
 
 #include "bench_dcm_walk.hpp"
@@ -15,7 +18,7 @@ namespace {
 
 using namespace dcmstress::dcm;
 
-void BM_ReferenceTick(benchmark::State& state) {
+void run(benchmark::State& state, bool full_recursion) {
   const Timing timing{0.6, 0.2, 0.85};
   const auto n = static_cast<std::size_t>(state.range(0));
   const FootstepPlan plan = dcmstress::bench::straight_walk(n);
@@ -37,8 +40,13 @@ void BM_ReferenceTick(benchmark::State& state) {
     if (waypoint && phase.support == Support::Single) {
       waypoint->v_W = stumble_adapted_vrp(waypoint->v_W, r_W_err, phase.t, timing.t_ss);
     }
-    reference.update(plan, waypoint);
-    const DcmReference ref = reference.evaluate(phase);
+    DcmReference ref = ref_plan;
+    if (full_recursion) {
+      reference.update(plan, waypoint);
+      ref = reference.evaluate(phase);
+    } else if (waypoint) {
+      ref = planned.evaluate(phase, *waypoint);
+    }
     const Eigen::Vector3d v_cmd = dcm_tracking_vrp(ref, xi_W, k_xi, b);
     const Eigen::Vector3d F = desired_contact_force(xi_W, v_cmd, 76.4, b);
     benchmark::DoNotOptimize(F.data());
@@ -49,6 +57,10 @@ void BM_ReferenceTick(benchmark::State& state) {
   }
 }
 
+void BM_ReferenceTick(benchmark::State& state) { run(state, false); }
+void BM_ReferenceTickFullRecursion(benchmark::State& state) { run(state, true); }
+
 }  // namespace
 
 BENCHMARK(BM_ReferenceTick)->Arg(8)->Arg(20)->Arg(64);
+BENCHMARK(BM_ReferenceTickFullRecursion)->Arg(8)->Arg(20)->Arg(64);

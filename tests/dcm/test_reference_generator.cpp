@@ -103,17 +103,27 @@ TEST_CASE("a VRP waypoint override equals moving the footstep") {
   const Timing timing = test::example_timing();
   const FootstepPlan plan = test::example_plan(6);
   const Eigen::Vector3d shift(0.07, -0.04, 0.0);
-  for (std::size_t k : {2u, 4u, 5u}) {
+  for (std::size_t k : {0u, 1u, 2u, 3u, 4u, 5u}) {
     FootstepPlan moved = plan;
     Footstep f = moved[k];
     f.p_W += shift;
     moved.replace(k, f);
+    const VrpWaypointOverride waypoint{k, plan[k].p_W + shift + Eigen::Vector3d(0, 0, timing.dz)};
     ReferenceGenerator a(timing, 16);
     ReferenceGenerator b(timing, 16);
-    a.update(plan, VrpWaypointOverride{k, plan[k].p_W + shift + Eigen::Vector3d(0, 0, timing.dz)});
+    ReferenceGenerator planned(timing, 16);
+    a.update(plan, waypoint);
     b.update(moved);
-    for (double t = 0.0; t < a.duration() + 0.1; t += 0.01) {
-      CHECK((a.evaluate(t).xi_W - b.evaluate(t).xi_W).norm() < 1e-15);
+    planned.update(plan);
+    for (double t = -0.3; t < a.duration() + 0.3; t += 0.01) {
+      const Phase phase = planned.phase(t);
+      const DcmReference from_moved = b.evaluate(phase);
+      CHECK((a.evaluate(phase).xi_W - from_moved.xi_W).norm() < 1e-15);
+      // The O(1) per-tick path, by linearity.
+      const DcmReference shifted = planned.evaluate(phase, waypoint);
+      CHECK((shifted.xi_W - from_moved.xi_W).norm() < 1e-14);
+      CHECK((shifted.v_W - from_moved.v_W).norm() < 1e-14);
+      CHECK((shifted.xidot_W - from_moved.xidot_W).norm() < 1e-13);
     }
   }
 }

@@ -61,8 +61,10 @@ TEST_CASE("the reference from the adjusted footstep leaves exactly xi_ankle to t
     CHECK(a.xi_step.norm() > 1e-3);
     CHECK((a.f_step > 0.0 && a.f_step < 1.0));
     CHECK((a.xi_ankle + a.xi_step - xi_err).norm() < 1e-16);
-    pushed.update(plan, push_adjusted_waypoint(a, timing.dz));
+    const auto waypoint = push_adjusted_waypoint(a, timing.dz);
+    pushed.update(plan, waypoint);
     const Eigen::Vector2d shift = (pushed.evaluate(phase).xi_W - planned.evaluate(phase).xi_W).head<2>();
+    CHECK((planned.evaluate(phase, *waypoint).xi_W - pushed.evaluate(phase).xi_W).norm() < 1e-14);
     CHECK((shift - a.xi_step).norm() < 1e-14);
     CHECK((xi_err - shift - a.xi_ankle).norm() < 1e-14);
   }

@@ -63,11 +63,12 @@ TEST_CASE("a whole control tick of lib/dcm allocates nothing") {
     if (waypoint && phase.support == Support::Single) {
       waypoint->v_W = stumble_adapted_vrp(waypoint->v_W, Eigen::Vector3d(0.01, 0.0, 0.0), phase.t, timing.t_ss);
     }
+    const DcmReference ref = waypoint ? planned.evaluate(phase, *waypoint) : ref_plan;
     reference.update(plan, waypoint);
-    const DcmReference ref = reference.evaluate(phase);
+    const DcmReference recomputed = reference.evaluate(phase);
     const Eigen::Vector3d v_cmd = dcm_tracking_vrp(ref, xi_W, k_xi, b);
     const Eigen::Vector3d F = desired_contact_force(xi_W, v_cmd, 76.4, b);
-    checksum += F.x() + a.f_step;
+    checksum += F.x() + a.f_step + recomputed.xi_W.x();
   }
   spare.assign(plan);
   land_footstep(plan, 3, plan[3].p_W + Eigen::Vector3d(-0.1, 0.02, 0.0));

@@ -5,9 +5,6 @@
 
 namespace dcmstress::dcm {
 
-namespace {
-
-/// Weight of footstep k in VRP waypoint j (phase.hpp: midpoints at both ends).
 double waypoint_weight(std::size_t n, std::size_t j, std::size_t k) noexcept {
   if (j == 0) {
     return (k == 0 || k == 1) ? 0.5 : 0.0;
@@ -17,8 +14,6 @@ double waypoint_weight(std::size_t n, std::size_t j, std::size_t k) noexcept {
   }
   return j == k ? 1.0 : 0.0;
 }
-
-}  // namespace
 
 double f_step_single_support(const PhaseCoefficients& c, double t) noexcept {
   return c.gamma_ss(t) * (1.0 - c.alpha_ds0()) * (1.0 - c.gamma_ss0() * c.gamma_ds0());
@@ -34,6 +29,20 @@ std::optional<std::size_t> adjustable_footstep(std::size_t n_footsteps, const Ph
     return std::nullopt;
   }
   return k;
+}
+
+double vrp_footstep_sensitivity(const PhaseCoefficients& c, std::size_t n, const Phase& phase,
+                                std::size_t k) noexcept {
+  assert(n >= 3 && phase.step + 2 <= n && k < n);
+  const std::size_t i = phase.step;
+  if (phase.support == Support::Single || phase.t < 0.0) {
+    return waypoint_weight(n, i, k);
+  }
+  if (phase.t >= c.timing().t_ds && i + 2 == n) {
+    return waypoint_weight(n, n - 1, k);
+  }
+  const double s = phase.t / c.timing().t_ds;
+  return (1.0 - s) * waypoint_weight(n, i, k) + s * waypoint_weight(n, i + 1, k);
 }
 
 /// Seed paper eqs. (23) and (25), through the recursion of eqs. (5) and (9)

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "dcmstress/dcm/footstep_sensitivity.hpp"
+
 namespace dcmstress::dcm {
 
 namespace {
@@ -22,6 +24,7 @@ std::size_t checked_capacity(std::size_t max_footsteps) {
 ReferenceGenerator::ReferenceGenerator(const Timing& timing, std::size_t max_footsteps)
     : coeffs_(timing),
       max_footsteps_(checked_capacity(max_footsteps)),
+      v_W_(max_footsteps, Eigen::Vector3d::Zero()),
       w_W_(max_footsteps, Eigen::Vector3d::Zero()),
       xi_ss0_W_(max_footsteps, Eigen::Vector3d::Zero()),
       xi_ds0_W_(max_footsteps, Eigen::Vector3d::Zero()) {}
@@ -36,17 +39,17 @@ void ReferenceGenerator::update(const FootstepPlan& plan, const std::optional<Vr
   assert(!waypoint || waypoint->footstep < n);
   n_ = n;
   const Eigen::Vector3d dz_W(0.0, 0.0, timing().dz);
-  const auto vrp = [&](std::size_t k) -> Eigen::Vector3d {
-    if (waypoint && waypoint->footstep == k) {
-      return waypoint->v_W;
-    }
-    return plan[k].p_W + dz_W;
-  };
-  w_W_[0] = 0.5 * (vrp(0) + vrp(1));
-  for (std::size_t j = 1; j + 1 < n; ++j) {
-    w_W_[j] = vrp(j);
+  for (std::size_t k = 0; k < n; ++k) {
+    v_W_[k] = plan[k].p_W + dz_W;
   }
-  w_W_[n - 1] = 0.5 * (vrp(n - 2) + vrp(n - 1));
+  if (waypoint) {
+    v_W_[waypoint->footstep] = waypoint->v_W;
+  }
+  w_W_[0] = 0.5 * (v_W_[0] + v_W_[1]);
+  for (std::size_t j = 1; j + 1 < n; ++j) {
+    w_W_[j] = v_W_[j];
+  }
+  w_W_[n - 1] = 0.5 * (v_W_[n - 2] + v_W_[n - 1]);
 
   const double a0 = coeffs_.alpha_ds0();
   const double b0 = coeffs_.beta_ds0();
@@ -88,6 +91,17 @@ DcmReference ReferenceGenerator::evaluate(const Phase& phase) const noexcept {
     ref.xi_W = coeffs_.alpha_ds(t) * w_W_[i] + coeffs_.beta_ds(t) * w_W_[i + 1] +
                coeffs_.gamma_ds(t) * xi_ss0_W_[i + 1];
   }
+  ref.xidot_W = (ref.xi_W - ref.v_W) / coeffs_.b();
+  return ref;
+}
+
+DcmReference ReferenceGenerator::evaluate(const Phase& phase, const VrpWaypointOverride& waypoint) const noexcept {
+  assert(waypoint.footstep < n_);
+  const std::size_t k = waypoint.footstep;
+  const Eigen::Vector3d delta_W = waypoint.v_W - v_W_[k];
+  DcmReference ref = evaluate(phase);
+  ref.xi_W += dcm_footstep_sensitivity(coeffs_, n_, phase, k) * delta_W;
+  ref.v_W += vrp_footstep_sensitivity(coeffs_, n_, phase, k) * delta_W;
   ref.xidot_W = (ref.xi_W - ref.v_W) / coeffs_.b();
   return ref;
 }

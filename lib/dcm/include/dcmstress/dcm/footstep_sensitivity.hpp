@@ -24,6 +24,15 @@ double f_step_double_support(const PhaseCoefficients& c, double t) noexcept;
 /// final double support and the rest after it (n footsteps).
 std::optional<std::size_t> adjustable_footstep(std::size_t n_footsteps, const Phase& phase) noexcept;
 
+/// Weight of footstep k in VRP waypoint j of an n-footstep plan: 1 for
+/// j = k inside the walk, 1/2 for the footsteps of the midpoints w_0 and
+/// w_{n-1} (phase.hpp), 0 otherwise.
+double waypoint_weight(std::size_t n_footsteps, std::size_t j, std::size_t k) noexcept;
+
+/// d v_ref / d p_k at the phase (eqs. (3), (6)), a scalar like the one below.
+double vrp_footstep_sensitivity(const PhaseCoefficients& c, std::size_t n_footsteps, const Phase& phase,
+                                std::size_t k) noexcept;
+
 /// d xi_ref / d p_k at the phase, a scalar s with d xi_ref = s I d p_k
 /// (eqs. (23), (25)), exact for the start and end convention of phase.hpp:
 /// it equals eq. (24) or (26) inside the walk and accounts for the midpoint

@@ -49,12 +49,20 @@ class ReferenceGenerator {
   DcmReference evaluate(double t) const noexcept;
   /// Reference at a phase of the current plan: eqs. (3)-(4) in SS, (6)-(7) in DS.
   DcmReference evaluate(const Phase& phase) const noexcept;
+  /// Reference at a phase with one VRP waypoint replaced (the push-adjusted
+  /// footstep, the stumble-adapted waypoint), in O(1): every equation is
+  /// linear in the waypoints, so it is evaluate(phase) moved by the
+  /// sensitivities of footstep_sensitivity.hpp times the waypoint change.
+  /// Equal (to rounding) to update(plan, waypoint) followed by evaluate(phase).
+  DcmReference evaluate(const Phase& phase, const VrpWaypointOverride& waypoint) const noexcept;
 
   const PhaseCoefficients& coefficients() const noexcept { return coeffs_; }
   const Timing& timing() const noexcept { return coeffs_.timing(); }
   std::size_t footstep_count() const noexcept { return n_; }
   /// Global time at which the rest phase starts, s.
   double duration() const noexcept;
+  /// VRP v_k = p_k + (0, 0, dz) of footstep k, or its override, k in [0, n-1].
+  const Eigen::Vector3d& footstep_vrp(std::size_t k) const noexcept { return v_W_[k]; }
   /// VRP waypoint w_j, j in [0, n-1].
   const Eigen::Vector3d& waypoint(std::size_t j) const noexcept { return w_W_[j]; }
   /// DCM at the start of the single support of step i, i in [1, n-1] (n-1: rest point).
@@ -66,6 +74,7 @@ class ReferenceGenerator {
   PhaseCoefficients coeffs_;
   std::size_t max_footsteps_;
   std::size_t n_ = 0;
+  std::vector<Eigen::Vector3d> v_W_;
   std::vector<Eigen::Vector3d> w_W_;
   std::vector<Eigen::Vector3d> xi_ss0_W_;
   std::vector<Eigen::Vector3d> xi_ds0_W_;
