@@ -17,6 +17,17 @@ TEST_CASE("a plan has a fixed capacity") {
   CHECK_THROWS_AS(small.assign(test::example_plan(4)), std::length_error);
 }
 
+TEST_CASE("a copy keeps the capacity") {
+  const FootstepPlan source = test::example_plan(4, 12);
+  const FootstepPlan copy = source;
+  CHECK(copy.capacity() == 12);
+  CHECK(copy.size() == 4);
+  FootstepPlan assigned(2);
+  assigned = source;
+  CHECK(assigned.capacity() == 12);
+  CHECK(assigned[3].p_W == source[3].p_W);
+}
+
 TEST_CASE("assign copies every footstep") {
   const FootstepPlan source = test::example_plan(6);
   FootstepPlan copy(16);

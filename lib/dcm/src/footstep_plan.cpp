@@ -17,6 +17,19 @@ Eigen::Matrix2d yaw_rotation(double yaw) noexcept {
 
 FootstepPlan::FootstepPlan(std::size_t capacity) : capacity_(capacity) { steps_.reserve(capacity); }
 
+FootstepPlan::FootstepPlan(const FootstepPlan& other) : FootstepPlan(other.capacity_) {
+  steps_.assign(other.steps_.begin(), other.steps_.end());
+}
+
+FootstepPlan& FootstepPlan::operator=(const FootstepPlan& other) {
+  if (this != &other) {
+    capacity_ = other.capacity_;
+    steps_.reserve(capacity_);
+    steps_.assign(other.steps_.begin(), other.steps_.end());
+  }
+  return *this;
+}
+
 void FootstepPlan::push_back(const Footstep& footstep) {
   if (steps_.size() == capacity_) {
     throw std::length_error("FootstepPlan::push_back: the plan is full (capacity " +

@@ -34,6 +34,12 @@ Eigen::Matrix2d yaw_rotation(double yaw) noexcept;
 class FootstepPlan {
  public:
   explicit FootstepPlan(std::size_t capacity);
+  /// Copies keep the capacity of the source (and may allocate).
+  FootstepPlan(const FootstepPlan& other);
+  FootstepPlan& operator=(const FootstepPlan& other);
+  FootstepPlan(FootstepPlan&&) noexcept = default;
+  FootstepPlan& operator=(FootstepPlan&&) noexcept = default;
+  ~FootstepPlan() = default;
 
   /// @throws std::length_error if the plan is full.
   void push_back(const Footstep& footstep);
