@@ -10,8 +10,16 @@ double ankle_scale_single_support(const PhaseCoefficients& c, double t) noexcept
   return 1.0 - g + g * c.alpha_ds0();
 }
 
+namespace {
+
+double ankle_scale_double_support(const PhaseCoefficients& c, const DoubleSupportCoefficients& ds) noexcept {
+  return 1.0 - ds.alpha - ds.gamma * c.gamma_ss0() * (1.0 - c.alpha_ds0());
+}
+
+}  // namespace
+
 double ankle_scale_double_support(const PhaseCoefficients& c, double t) noexcept {
-  return 1.0 - c.alpha_ds(t) - c.gamma_ds(t) * c.gamma_ss0() * (1.0 - c.alpha_ds0());
+  return ankle_scale_double_support(c, c.double_support(t));
 }
 
 double waypoint_yaw(const FootstepPlan& plan, std::size_t j) noexcept {
@@ -33,10 +41,10 @@ ConvexPolygon ankle_set(const PhaseCoefficients& c, const FootstepPlan& plan, co
   if (phase.support == Support::Single) {
     return virtual_foot.rotated(waypoint_yaw(plan, i)).scaled(ankle_scale_single_support(c, t));
   }
-  const double alpha = c.alpha_ds(t);
+  const DoubleSupportCoefficients ds = c.double_support(t);
   const bool final_ds = i + 2 == plan.size();
-  const double next_scale = final_ds ? 1.0 - alpha : ankle_scale_double_support(c, t);
-  return minkowski_sum(virtual_foot.rotated(waypoint_yaw(plan, i)).scaled(alpha),
+  const double next_scale = final_ds ? 1.0 - ds.alpha : ankle_scale_double_support(c, ds);
+  return minkowski_sum(virtual_foot.rotated(waypoint_yaw(plan, i)).scaled(ds.alpha),
                        virtual_foot.rotated(waypoint_yaw(plan, i + 1)).scaled(next_scale));
 }
 

@@ -150,12 +150,14 @@ ConvexPolygon ConvexPolygon::from_ccw_vertices(std::span<const Eigen::Vector2d> 
   assert(!ccw.empty() && ccw.size() <= kMaxPolygonVertices);
   ConvexPolygon out;
   std::size_t m = 0;
+  constexpr double kDistance2 = kDistanceTolerance * kDistanceTolerance;
+  constexpr double kSine2 = kSineTolerance * kSineTolerance;
   for (const auto& p : ccw) {
-    if (m == 0 || (p - out.v_[m - 1]).norm() > kDistanceTolerance) {
+    if (m == 0 || (p - out.v_[m - 1]).squaredNorm() > kDistance2) {
       out.v_[m++] = p;
     }
   }
-  while (m > 1 && (out.v_[m - 1] - out.v_[0]).norm() <= kDistanceTolerance) {
+  while (m > 1 && (out.v_[m - 1] - out.v_[0]).squaredNorm() <= kDistance2) {
     --m;
   }
   bool changed = true;
@@ -165,9 +167,10 @@ ConvexPolygon ConvexPolygon::from_ccw_vertices(std::span<const Eigen::Vector2d> 
       const Eigen::Vector2d e1 = out.v_[j] - out.v_[(j + m - 1) % m];
       const Eigen::Vector2d e2 = out.v_[(j + 1) % m] - out.v_[j];
       const double c = cross(e1, e2);
-      const double tol = kSineTolerance * e1.norm() * e2.norm();
-      const bool straight = c <= tol && e1.dot(e2) > 0.0;
-      if (straight || c < -tol) {
+      const bool collinear = c * c <= kSine2 * e1.squaredNorm() * e2.squaredNorm();
+      const bool straight = collinear && e1.dot(e2) > 0.0;
+      const bool reflex = !collinear && c < 0.0;
+      if (straight || reflex) {
         std::copy(out.v_.begin() + static_cast<std::ptrdiff_t>(j + 1), out.v_.begin() + static_cast<std::ptrdiff_t>(m),
                   out.v_.begin() + static_cast<std::ptrdiff_t>(j));
         --m;

@@ -82,7 +82,8 @@ double dcm_footstep_sensitivity(const PhaseCoefficients& c, std::size_t n, const
   if (t >= c.timing().t_ds && i + 2 == n) {
     return w(n - 1);
   }
-  return c.alpha_ds(t) * w(i) + c.beta_ds(t) * w(i + 1) + c.gamma_ds(t) * ss_next;
+  const DoubleSupportCoefficients ds_t = c.double_support(t);
+  return ds_t.alpha * w(i) + ds_t.beta * w(i + 1) + ds_t.gamma * ss_next;
 }
 
 }  // namespace dcmstress::dcm

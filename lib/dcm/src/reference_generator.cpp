@@ -88,8 +88,8 @@ DcmReference ReferenceGenerator::evaluate(const Phase& phase) const noexcept {
   } else {
     const double s = t / timing().t_ds;
     ref.v_W = (1.0 - s) * w_W_[i] + s * w_W_[i + 1];
-    ref.xi_W = coeffs_.alpha_ds(t) * w_W_[i] + coeffs_.beta_ds(t) * w_W_[i + 1] +
-               coeffs_.gamma_ds(t) * xi_ss0_W_[i + 1];
+    const DoubleSupportCoefficients ds = coeffs_.double_support(t);
+    ref.xi_W = ds.alpha * w_W_[i] + ds.beta * w_W_[i + 1] + ds.gamma * xi_ss0_W_[i + 1];
   }
   ref.xidot_W = (ref.xi_W - ref.v_W) / coeffs_.b();
   return ref;

@@ -40,15 +40,15 @@ double PhaseCoefficients::gamma_ds(double t) const noexcept {
   return std::exp((t - timing_.t_ds) / b_);
 }
 
-double PhaseCoefficients::alpha_ds(double t) const noexcept {
-  const double tau = timing_.t_ds;
-  return 1.0 - t / tau - (b_ / tau) * (1.0 - gamma_ds(t));
-}
+double PhaseCoefficients::alpha_ds(double t) const noexcept { return double_support(t).alpha; }
 
-double PhaseCoefficients::beta_ds(double t) const noexcept {
+double PhaseCoefficients::beta_ds(double t) const noexcept { return double_support(t).beta; }
+
+DoubleSupportCoefficients PhaseCoefficients::double_support(double t) const noexcept {
   const double tau = timing_.t_ds;
   const double g = gamma_ds(t);
-  return t / tau - g + (b_ / tau) * (1.0 - g);
+  const double lag = (b_ / tau) * (1.0 - g);
+  return {1.0 - t / tau - lag, t / tau - g + lag, g};
 }
 
 }  // namespace dcmstress::dcm

@@ -18,6 +18,13 @@ struct Timing {
 /// Throws std::invalid_argument naming the field if a value is not finite and > 0.
 void validate(const Timing& timing);
 
+/// The three convex coefficients of the double support DCM at one local time.
+struct DoubleSupportCoefficients {
+  double alpha = 0.0;  ///< weight of v_i
+  double beta = 0.0;   ///< weight of v_{i+1}
+  double gamma = 0.0;  ///< weight of xi_SS0[i+1]
+};
+
 /// The coefficients of the closed-form DCM, computed once per Timing.
 /// All functions take the local time t of the phase they belong to.
 class PhaseCoefficients {
@@ -37,6 +44,9 @@ class PhaseCoefficients {
   double alpha_ds(double t) const noexcept;
   /// Seed paper eq. (7): beta_DS(t) = t/T_DS - gamma_DS(t) + (b/T_DS)(1 - gamma_DS(t)).
   double beta_ds(double t) const noexcept;
+
+  /// alpha_DS(t), beta_DS(t), gamma_DS(t) with a single exponential (hot path).
+  DoubleSupportCoefficients double_support(double t) const noexcept;
 
   double alpha_ds0() const noexcept { return a0_; }  ///< alpha_DS(0)
   double beta_ds0() const noexcept { return b0_; }   ///< beta_DS(0)
