@@ -33,6 +33,7 @@ struct VrpWaypointOverride {
 
 /// Owns the workspace of the backward recursion, sized at construction for
 /// at most max_footsteps footsteps; update() and evaluate() never allocate.
+/// Call update() before any phase() or evaluate().
 class ReferenceGenerator {
  public:
   /// @throws std::invalid_argument if the timing is not valid or max_footsteps < 3.
