@@ -61,6 +61,8 @@ TEST_CASE("xi and v are continuous at every phase boundary, and xidot = (xi - v)
       const DcmReference ss_end = gen.evaluate(Phase{i, Support::Single, timing.t_ss});
       const DcmReference ds_start = gen.evaluate(Phase{i, Support::Double, 0.0});
       CHECK((ss_end.xi_W - ds_start.xi_W).norm() < 1e-14);
+      CHECK((gen.evaluate(Phase{i, Support::Single, 0.0}).xi_W - gen.xi_ss0(i)).norm() < 1e-15);
+      CHECK((ds_start.xi_W - gen.xi_ds0(i)).norm() < 1e-15);
       CHECK((ss_end.v_W - ds_start.v_W).norm() < 1e-14);
     }
     const DcmReference ds_end = gen.evaluate(Phase{i, Support::Double, timing.t_ds});
@@ -115,6 +117,8 @@ TEST_CASE("a VRP waypoint override equals moving the footstep") {
     a.update(plan, waypoint);
     b.update(moved);
     planned.update(plan);
+    CHECK(a.footstep_vrp(k) == waypoint.v_W);
+    CHECK(planned.footstep_vrp(k) == plan[k].p_W + Eigen::Vector3d(0, 0, timing.dz));
     for (double t = -0.3; t < a.duration() + 0.3; t += 0.01) {
       const Phase phase = planned.phase(t);
       const DcmReference from_moved = b.evaluate(phase);

@@ -78,7 +78,7 @@ TEST_CASE("a large push is clamped to the step limits") {
   REQUIRE(a.adjusted_footstep == std::optional<std::size_t>(3));
   CHECK(a.clamped);
   const Eigen::Vector2d d = yaw_rotation(plan[2].yaw).transpose() * (a.p_W_adjusted - plan[2].p_W).head<2>();
-  CHECK(d.y() == Approx(0.18));
+  CHECK(d.y() == Approx(adjuster.limits().min_foot_distance));
   CHECK(a.p_W_adjusted.z() == plan[3].p_W.z());
 }
 
