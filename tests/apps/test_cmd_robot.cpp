@@ -57,7 +57,7 @@ TEST_CASE("robot info prints the model summary") {
   const Run run = dcmstress("robot info robots/toro");
   CHECK(run.status == 0);
   CHECK_THAT(run.out, Contains("total mass    76.40 kg") && Contains("joints        27") &&
-                          Contains("CoM height 0.924") && Contains("0.190 m x 0.095 m") && Contains("l_ankle_pitch"));
+                          Contains("CoM height 0.925") && Contains("0.190 m x 0.095 m") && Contains("l_ankle_pitch"));
 }
 
 TEST_CASE("robot check accepts TORO") {

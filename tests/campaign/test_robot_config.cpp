@@ -70,7 +70,7 @@ TEST_CASE("TORO's robot folder loads into plain structs") {
   CHECK(config.feet.left.polygon[0].isApprox(Eigen::Vector2d(0.095, 0.0475)));
   CHECK(config.feet.virtual_foot.isApprox(Eigen::Vector2d(0.10, 0.06)));
   CHECK(config.stance.knee_bend == Approx(1.00));
-  CHECK(config.stance.com_height == Approx(0.924));
+  CHECK(config.stance.com_height == Approx(0.925));
   CHECK(config.stance.step_width == Approx(0.226));
   CHECK(config.stance.left_knee == "l_knee");
   CHECK(config.stance.posture == std::vector<std::pair<std::string, double>>{{"l_arm_j4", 0.3}, {"r_arm_j4", 0.3}});
@@ -172,7 +172,7 @@ TEST_CASE("robot.toml names checked against the URDF are errors naming the key")
                Contains("stance.posture.r_arm_j9") && Contains("no revolute or continuous joint 'r_arm_j9'"));
   }
   SECTION("a DCM height far from the stance's CoM height") {
-    const RobotConfig config = parse_robot_config(toro_toml_with("com_height = 0.924", "com_height = 0.99"), file, kToro);
+    const RobotConfig config = parse_robot_config(toro_toml_with("com_height = 0.925", "com_height = 0.99"), file, kToro);
     const auto model = build_robot_model(config);
     CHECK_THAT(input_error_message([&] { robot_nominal_stance(model, config); }),
                Contains("[stance]") && Contains("com_height 0.99 m differs"));

@@ -21,7 +21,7 @@
 
 namespace dcmstress::sim::test {
 
-inline constexpr double kToroKneeBend = 1.30;    // rad, robot.toml [stance] knee_bend
+inline constexpr double kToroKneeBend = 1.00;    // rad, robot.toml [stance] knee_bend
 inline constexpr double kToroStepWidth = 0.226;  // m, robot.toml [stance] step_width
 inline constexpr double kToroElbowBend = 0.3;    // rad, robot.toml [stance] posture of l/r_arm_j4
 
