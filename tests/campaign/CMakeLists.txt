@@ -2,3 +2,4 @@
 dcmstress_test(test_campaign_footstep_csv SOURCES test_footstep_csv.cpp LIBS dcmstress::campaign LABELS unit)
 dcmstress_test(test_campaign_robot_config SOURCES test_robot_config.cpp LIBS dcmstress::campaign)
 dcmstress_test(test_campaign_episode_walking SOURCES test_episode_walking.cpp LIBS dcmstress::campaign LABELS sim)
+dcmstress_test(test_campaign_episode_push SOURCES test_episode_push.cpp LIBS dcmstress::campaign LABELS sim)
