@@ -21,18 +21,6 @@ dcm::Timing timing_of(const RobotAssets& robot, const EpisodeSpec& spec) {
   return dcm::Timing{spec.t_ss, spec.t_ds, robot.config.stance.com_height};
 }
 
-/// The plan of the spec, starting from the nominal stance's feet.
-dcm::FootstepPlan episode_plan(const RobotAssets& robot, const EpisodeSpec& spec) {
-  model::Data data(robot.model);
-  model::update(robot.model, data, robot.q_nominal, Eigen::VectorXd::Zero(robot.model.nv()));
-  const auto foot = [&](std::string_view frame, dcm::Side side) {
-    const Eigen::Isometry3d X = model::frame_pose(robot.model, data, *robot.model.find_frame(frame));
-    return dcm::Footstep{X.translation(), std::atan2(X.linear()(1, 0), X.linear()(0, 0)), side};
-  };
-  return control::plan_gait(spec.gait, foot(kLeftSoleFrame, dcm::Side::Left),
-                            foot(kRightSoleFrame, dcm::Side::Right), kSpareFootsteps);
-}
-
 /// Walk time of a phase instant; throws if the plan has no such instant.
 double walk_time(const dcm::Timing& timing, std::size_t footsteps, const PhaseTime& at, const char* what) {
   const bool single = at.support == dcm::Support::Single;
@@ -81,6 +69,17 @@ std::string_view to_string(Outcome outcome) noexcept {
     case Outcome::Error: return "error";
   }
   return "error";
+}
+
+dcm::FootstepPlan episode_plan(const RobotAssets& robot, const EpisodeSpec& spec) {
+  model::Data data(robot.model);
+  model::update(robot.model, data, robot.q_nominal, Eigen::VectorXd::Zero(robot.model.nv()));
+  const auto foot = [&](std::string_view frame, dcm::Side side) {
+    const Eigen::Isometry3d X = model::frame_pose(robot.model, data, *robot.model.find_frame(frame));
+    return dcm::Footstep{X.translation(), std::atan2(X.linear()(1, 0), X.linear()(0, 0)), side};
+  };
+  return control::plan_gait(spec.gait, foot(kLeftSoleFrame, dcm::Side::Left),
+                            foot(kRightSoleFrame, dcm::Side::Right), kSpareFootsteps);
 }
 
 EpisodeTimeline episode_timeline(const EpisodeSpec& spec, std::size_t footsteps) {

@@ -27,7 +27,8 @@ RobotAssets load_robot_assets(const std::filesystem::path& robot_folder) {
 
 sim::SimConfig simulator_config(const RobotConfig& config) {
   sim::SimConfig sim;
-  sim.foot_friction = config.sim.foot_friction * config.sim.ground_friction;
+  sim.foot_friction = config.sim.foot_friction;
+  sim.ground_friction = config.sim.ground_friction;
   sim.foot_links = {config.feet.left.link, config.feet.right.link};
   sim.foot_foot_collision = config.sim.foot_foot_collision;
   sim.fall.pelvis_min_height = config.sim.fall_pelvis_min_height;

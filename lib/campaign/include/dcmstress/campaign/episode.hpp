@@ -75,6 +75,9 @@ class EpisodeObserver {
   virtual void on_tick(const TickRecord& record) = 0;
 };
 
+/// The footstep plan of the spec, from the feet of the robot's nominal stance.
+dcm::FootstepPlan episode_plan(const RobotAssets& robot, const EpisodeSpec& spec);
+
 /// The timeline of a spec (no simulation).
 EpisodeTimeline episode_timeline(const EpisodeSpec& spec, std::size_t footsteps);
 

@@ -32,11 +32,12 @@ struct RobotAssets {
 /// @throws dcmstress::InputError naming the file and key or element at fault.
 RobotAssets load_robot_assets(const std::filesystem::path& robot_folder);
 
-/// The simulator settings of the robot (friction: the product of the foot's
-/// and the ground's coefficients, as Bullet combines them).
+/// The simulator settings of the robot (robot.toml [sim], [feet]).
 sim::SimConfig simulator_config(const RobotConfig& config);
 
-/// The controller settings of the robot for a gait timing and strategy.
+/// The controller settings of the robot for a gait timing and strategy. Its
+/// friction cone uses 70 % of the foot-ground friction (foot x ground
+/// coefficient, as Bullet combines them), as a margin.
 control::ControllerConfig controller_config(const RobotConfig& config, double t_ss, double t_ds,
                                             const control::Strategy& strategy);
 

@@ -1,0 +1,59 @@
+// One walking-controller tick (everything between sense and apply: model
+// update and mass matrix, Fig. 1 pipeline, wrench distribution, torques) on
+// TORO, at states of a real walk recorded from Bullet.
+
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <vector>
+
+#include "dcmstress/campaign/episode.hpp"
+#include "dcmstress/campaign/robot_assets.hpp"
+#include "dcmstress/control/walking_controller.hpp"
+
+namespace {
+
+using namespace dcmstress;
+
+struct Recorded {
+  double t;
+  Eigen::VectorXd q, v;
+  std::array<double, 2> fz;
+};
+
+/// Records the measured states of a 4-step walk.
+class StateRecorder : public campaign::EpisodeObserver {
+ public:
+  void on_tick(const campaign::TickRecord& r) override {
+    states.push_back({r.control->t, r.state->q, r.state->v, {r.state->feet[0].f_W.z(), r.state->feet[1].f_W.z()}});
+  }
+  std::vector<Recorded> states;
+};
+
+void BM_ControllerTick(benchmark::State& state) {
+  const campaign::RobotAssets robot = campaign::load_robot_assets(DCMSTRESS_SOURCE_DIR "/robots/toro");
+  campaign::EpisodeSpec spec;
+  spec.gait.steps = 4;
+  spec.gait.step_width = robot.config.stance.step_width;
+  StateRecorder recorder;
+  campaign::run_episode(robot, spec, &recorder);
+
+  const control::ControllerConfig config =
+      campaign::controller_config(robot.config, spec.t_ss, spec.t_ds, spec.strategy);
+  const dcm::FootstepPlan plan = campaign::episode_plan(robot, spec);
+  std::size_t k = 0;
+  std::unique_ptr<control::WalkingController> controller;
+  for (auto _ : state) {
+    if (k == 0) {
+      state.PauseTiming();
+      controller = std::make_unique<control::WalkingController>(robot.model, config, plan, robot.q_nominal);
+      state.ResumeTiming();
+    }
+    const Recorded& s = recorder.states[k];
+    benchmark::DoNotOptimize(controller->tick(s.t, s.q, s.v, s.fz).data());
+    k = (k + 1) % recorder.states.size();
+  }
+}
+BENCHMARK(BM_ControllerTick);
+
+}  // namespace
