@@ -53,10 +53,13 @@ TEST_CASE("bad footstep files name the source, the line and the problem") {
   CHECK_THROWS_AS(parse("side,x,y,yaw_deg\nL,0,0.1,0\nR,0,-0.1,0,\nL,0.1,0.1,0\n"), InputError);
 }
 
-TEST_CASE("files: a missing one is an input error; the shipped example reads") {
+TEST_CASE("files: a missing one is an input error; the shipped examples read") {
   CHECK_THROWS_WITH(read_footstep_csv("no/such/steps.csv"),
                     Catch::Contains("no/such/steps.csv") && Catch::Contains("cannot open"));
   CHECK_THROWS_WITH(read_footstep_csv("campaigns"), Catch::Contains("is a directory"));
-  const auto plan = read_footstep_csv("campaigns/footsteps-example.csv");
-  CHECK(plan.size() >= 3);
+  for (const char* example : {"campaigns/footsteps-example.csv", "campaigns/footsteps-turn-left.csv"}) {
+    const auto plan = read_footstep_csv(example);
+    CHECK(plan.size() >= 3);
+  }
+  CHECK(read_footstep_csv("campaigns/footsteps-turn-left.csv")[11].yaw == Approx(72.0 * std::numbers::pi / 180.0));
 }
