@@ -96,8 +96,9 @@ TEST_CASE("f_step lies in (0, 1), is continuous from DS into SS and jumps from S
   CHECK(f_step_single_support(c, timing.t_ss) > 2.0 * f_step_double_support(c, 0.0));
 }
 
-TEST_CASE("the adjustable footstep: p_{i+1} in SS, p_{i+2} in DS, none in the final DS") {
+TEST_CASE("the adjustable footstep: p_{i+1} in SS, p_{i+2} in DS, none before the walk and in the final DS") {
   const std::size_t n = 5;
+  CHECK_FALSE(adjustable_footstep(n, Phase{0, Support::Double, -0.1}).has_value());
   CHECK(adjustable_footstep(n, Phase{0, Support::Double, 0.1}) == std::optional<std::size_t>(2));
   CHECK(adjustable_footstep(n, Phase{1, Support::Single, 0.1}) == std::optional<std::size_t>(2));
   CHECK(adjustable_footstep(n, Phase{1, Support::Double, 0.1}) == std::optional<std::size_t>(3));

@@ -24,6 +24,9 @@ double f_step_double_support(const PhaseCoefficients& c, double t) noexcept {
 }
 
 std::optional<std::size_t> adjustable_footstep(std::size_t n_footsteps, const Phase& phase) noexcept {
+  if (phase.t < 0.0) {
+    return std::nullopt;
+  }
   const std::size_t k = phase.support == Support::Single ? phase.step + 1 : phase.step + 2;
   if (k >= n_footsteps) {
     return std::nullopt;

@@ -29,7 +29,7 @@ double phase_start_time(const Timing& timing, std::size_t step, Support support)
 }
 
 Phase find_phase(const Timing& timing, std::size_t n_footsteps, double t) noexcept {
-  assert(n_footsteps >= 3);
+  assert(n_footsteps >= 3 && std::isfinite(t));
   const double tc = t + kBoundaryTolerance;
   if (tc < timing.t_ds) {
     return Phase{0, Support::Double, t};

@@ -20,8 +20,8 @@ double f_step_single_support(const PhaseCoefficients& c, double t) noexcept;
 double f_step_double_support(const PhaseCoefficients& c, double t) noexcept;
 
 /// The footstep the stepping strategy adjusts (section IV-C): p_{i+1} in the
-/// single support of step i, p_{i+2} in its double support; none in the
-/// final double support and the rest after it (n footsteps).
+/// single support of step i, p_{i+2} in its double support; none before the
+/// walk (t < 0), in the final double support and the rest after it.
 std::optional<std::size_t> adjustable_footstep(std::size_t n_footsteps, const Phase& phase) noexcept;
 
 /// Weight of footstep k in VRP waypoint j of an n-footstep plan: 1 for
