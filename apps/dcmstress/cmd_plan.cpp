@@ -60,7 +60,7 @@ void add_plan_command(CLI::App& app) {
       "Print the planned DCM and VRP reference of a footstep file as CSV "
       "(t,phase,step,xi_x,xi_y,xi_z,v_x,v_y,v_z), from t = 0 to the start of the rest. "
       "Step 0 is the initial double support; step i >= 1 is the single support on footstep i "
-      "(CSV row i+1) and the double support after it.");
+      "(line i+2 of the file, after the header) and the double support after it.");
   add_gait_options(*cmd, options->gait);
   cmd->add_option("--dt", options->dt, "sample period, s (> 0)")->capture_default_str();
   cmd->callback([options] { run_plan(*options); });

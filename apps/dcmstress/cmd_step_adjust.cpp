@@ -95,7 +95,7 @@ void add_step_adjust_command(CLI::App& app) {
       "step-adjust",
       "One push recovery solve on a footstep file's plan: the ankle set, the split of the DCM error "
       "into xi_ankle and xi_step, f_step, dp and the adjusted footstep after clamping, as JSON. "
-      "Vectors are world-frame xy (m); footstep indices are CSV rows - 2.");
+      "Vectors are world-frame xy (m); footstep k is line k+2 of the file (after the header).");
   add_gait_options(*cmd, options->gait);
   cmd->add_option("--time", options->time, "global time of the walk, s (0 = start of the initial double support)")
       ->required();
