@@ -53,9 +53,16 @@ void ReferencePipeline::on_phase_change(const dcm::Phase& phase, const PipelineI
     td.footstep = k;
     td.p_W_target = out_.p_W_swing_target;
     td.p_W_landed = in.p_W_sole[side_index(plan_[k].side)];
-    Eigen::Vector3d p_new = strategy_.stumble_recovery ? td.p_W_landed : td.p_W_target;
-    p_new.z() = plan_[k].p_W.z();
-    dcm::land_footstep(plan_, k, p_new);
+    // The push adjustment moves the rest of the walk with it; the stumble
+    // error (landed - target) moves this footstep's waypoint only (eq. (27)).
+    Eigen::Vector3d p_target = td.p_W_target;
+    p_target.z() = plan_[k].p_W.z();
+    dcm::land_footstep(plan_, k, p_target);
+    if (strategy_.stumble_recovery) {
+      dcm::Footstep landed = plan_[k];
+      landed.p_W.head<2>() = td.p_W_landed.head<2>();
+      plan_.replace(k, landed);
+    }
     planned_.update(plan_);
     out_.touchdown = td;
   }

@@ -10,17 +10,16 @@
 /// the robot stands before it, only the ankle strategy acts.
 ///
 /// Plan update on touchdown (the rule the paper leaves open): when the double
-/// support of step i begins, footstep i+1 is taken as landed. With stumble
-/// recovery on, it becomes the measured sole position; with it off, the
-/// position the swing foot was sent to (the adjusted footstep). Every later
-/// footstep moves by the same displacement (dcm::land_footstep), so the walk
-/// continues from where the foot is and a new DCM error, measured against
-/// the updated plan, can be absorbed by the next steps: several recovery
-/// steps can follow one another. With stumble recovery on this update is the
-/// jump version (eq. (27)) that eq. (28) has already reached at t = T_SS, so
-/// the reference stays continuous; with it off, the waypoint stays where the
-/// foot was meant to land, whatever the touchdown error (as in the paper's
-/// comparison).
+/// support of step i begins, footstep i+1 is taken as landed, in two parts.
+/// The push adjustment (the target the swing foot was sent to, minus the
+/// planned footstep) moves footstep i+1 and every later footstep
+/// (dcm::land_footstep), so the walk continues from where recovery put it and
+/// several recovery steps can follow one another. With stumble recovery on,
+/// the touchdown error (the measured sole position minus the target) then
+/// moves footstep i+1 alone: the jump version of the VRP adaptation (eq. (27)),
+/// which eq. (28) has already reached at t = T_SS, so the reference stays
+/// continuous. With stumble recovery off the waypoint stays where the foot was
+/// meant to land, whatever the touchdown error (the paper's comparison).
 
 #include <array>
 #include <optional>
