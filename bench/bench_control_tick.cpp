@@ -34,7 +34,6 @@ void BM_ControllerTick(benchmark::State& state) {
   const campaign::RobotAssets robot = campaign::load_robot_assets(DCMSTRESS_SOURCE_DIR "/robots/toro");
   campaign::EpisodeSpec spec;
   spec.gait.steps = 4;
-  spec.gait.step_width = robot.config.stance.step_width;
   StateRecorder recorder;
   campaign::run_episode(robot, spec, &recorder);
 

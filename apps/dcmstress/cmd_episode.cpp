@@ -74,7 +74,7 @@ campaign::EpisodeSpec build_spec(const EpisodeOptions& o) {
   if (o.steps) spec.gait.steps = *o.steps;
   if (o.step_length) spec.gait.step_length = *o.step_length;
   if (o.step_lateral) spec.gait.step_lateral = *o.step_lateral;
-  if (o.step_width) spec.gait.step_width = *o.step_width;
+  if (o.step_width) spec.step_width = *o.step_width;
   if (o.turn_deg) spec.gait.turn = *o.turn_deg * M_PI / 180.0;
   if (o.t_ss) spec.t_ss = *o.t_ss;
   if (o.t_ds) spec.t_ds = *o.t_ds;
@@ -123,10 +123,8 @@ class Progress : public campaign::EpisodeObserver {
 };
 
 void run(const EpisodeOptions& options) {
-  campaign::EpisodeSpec spec = build_spec(options);
+  const campaign::EpisodeSpec spec = build_spec(options);
   const campaign::RobotAssets robot = campaign::load_robot_assets(spec.robot);
-  if (!options.step_width && (options.file.empty() || !campaign::load_episode_spec(options.file).gait.step_width))
-    spec.gait.step_width = robot.config.stance.step_width;
   campaign::EpisodeRecorder recorder;
   campaign::EpisodeResult result;
   {

@@ -17,7 +17,6 @@ campaign::EpisodeResult pushed(control::Stepping stepping, double direction_deg,
   campaign::EpisodeSpec spec;
   spec.gait.steps = 10;
   spec.gait.step_length = 0.15;
-  spec.gait.step_width = test::toro().config.stance.step_width;
   spec.t_ss = 0.5;
   spec.t_ds = 0.1;
   spec.strategy.stepping = stepping;

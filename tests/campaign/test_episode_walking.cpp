@@ -23,7 +23,6 @@ EpisodeSpec walk(int steps, double length, double t_ss, double t_ds) {
   EpisodeSpec spec;
   spec.gait.steps = steps;
   spec.gait.step_length = length;
-  spec.gait.step_width = toro().config.stance.step_width;
   spec.t_ss = t_ss;
   spec.t_ds = t_ds;
   return spec;

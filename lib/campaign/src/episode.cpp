@@ -60,6 +60,15 @@ struct Judgement {
   const char* reason = "walk_completed";
 };
 
+/// Episode time of the judgement and the reason a recovery will be given.
+Judgement judgement(const EpisodeSpec& spec, const EpisodeTimeline& timeline, double last_perturbation_end) {
+  Judgement j{timeline.walk_end + spec.termination.settle_time, "walk_completed"};
+  if (last_perturbation_end >= 0.0 && !spec.termination.walk_to_end)
+    j = {last_perturbation_end + spec.termination.settle_time, "settled"};
+  if (j.t > spec.termination.max_time) j = {spec.termination.max_time, "max_time"};
+  return j;
+}
+
 }  // namespace
 
 std::string_view to_string(Outcome outcome) noexcept {
@@ -78,7 +87,9 @@ dcm::FootstepPlan episode_plan(const RobotAssets& robot, const EpisodeSpec& spec
     const Eigen::Isometry3d X = model::frame_pose(robot.model, data, *robot.model.find_frame(frame));
     return dcm::Footstep{X.translation(), std::atan2(X.linear()(1, 0), X.linear()(0, 0)), side};
   };
-  return control::plan_gait(spec.gait, foot(kLeftSoleFrame, dcm::Side::Left),
+  control::GaitSpec gait = spec.gait;
+  gait.step_width = spec.step_width.value_or(robot.config.stance.step_width);
+  return control::plan_gait(gait, foot(kLeftSoleFrame, dcm::Side::Left),
                             foot(kRightSoleFrame, dcm::Side::Right), kSpareFootsteps);
 }
 
@@ -135,13 +146,8 @@ EpisodeResult run_episode(const RobotAssets& robot, const EpisodeSpec& spec, Epi
   config.swing.apex_height = spec.swing_apex;
   control::WalkingController controller(robot.model, config, plan, robot.q_nominal);
 
-  Judgement judge;
-  if (last_perturbation_end >= 0.0 && !spec.termination.walk_to_end) {
-    judge = {last_perturbation_end + spec.termination.settle_time, "settled"};
-  } else {
-    judge = {timeline.walk_end + spec.termination.settle_time, "walk_completed"};
-  }
-  judge.t = std::min(judge.t, spec.termination.max_time);
+  const Judgement judge = judgement(spec, timeline, last_perturbation_end);
+  double t_over_bound = 0.0;  // s, last time |xi - xi_plan| exceeded the bound
 
   if (observer) observer->on_start(timeline);
   EpisodeResult result;
@@ -161,6 +167,7 @@ EpisodeResult run_episode(const RobotAssets& robot, const EpisodeSpec& spec, Epi
         break;
       }
       const double e = (log.xi_W - log.xi_W_ref).head<2>().norm();
+      if ((log.xi_W - log.xi_W_plan).head<2>().norm() > spec.termination.dcm_error_bound) t_over_bound = t;
       result.max_dcm_error = std::max(result.max_dcm_error, e);
       if (t >= timeline.walk_start && t <= timeline.walk_end) {
         sum_e2 += e * e;
@@ -182,7 +189,7 @@ EpisodeResult run_episode(const RobotAssets& robot, const EpisodeSpec& spec, Epi
         observer->on_tick(record);
       }
       if (t >= judge.t) {
-        const bool settled = e <= spec.termination.dcm_error_bound;
+        const bool settled = t - t_over_bound >= spec.termination.hold_time;
         result.outcome = settled ? Outcome::Recovered : Outcome::Fell;
         result.reason = settled ? judge.reason : "dcm_error";
         result.end_time = t;

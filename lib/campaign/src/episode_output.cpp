@@ -90,7 +90,7 @@ nlohmann::json summary_json(const EpisodeSpec& spec, const EpisodeResult& r) {
   }
   j["strategy"] = control::strategy_name(spec.strategy);
   j["gait"] = {{"steps", spec.gait.steps},       {"step_length", spec.gait.step_length},
-               {"step_lateral", spec.gait.step_lateral}, {"step_width", spec.gait.step_width},
+               {"step_lateral", spec.gait.step_lateral}, {"step_width", spec.step_width ? nlohmann::json(*spec.step_width) : nlohmann::json("robot stance")},
                {"turn_rad", spec.gait.turn},      {"t_ss", spec.t_ss},
                {"t_ds", spec.t_ds}};
   return j;

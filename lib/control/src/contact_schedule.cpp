@@ -14,6 +14,11 @@ const ContactState& ContactSchedule::update(const dcm::Phase& phase, const dcm::
   have_last_ = true;
   state_ = ContactState{};
 
+  if (new_phase && phase.support == dcm::Support::Double) {
+    // Step 0 starts from standing: its "landing" foot is already on the ground.
+    landed_ = phase.step == 0;
+    landed_at_ = -config_.ramp_time;
+  }
   if (phase.support == dcm::Support::Single) {
     const int swing = 1 - side_index(plan[phase.step].side);
     state_.share_limit[swing] = 0.0;
@@ -27,11 +32,6 @@ const ContactState& ContactSchedule::update(const dcm::Phase& phase, const dcm::
 
   const int lifting = side_index(plan[phase.step].side);
   const int landing = side_index(plan[phase.step + 1].side);
-  if (new_phase) {
-    // Step 0 starts from standing: its "landing" foot is already on the ground.
-    landed_ = phase.step == 0;
-    landed_at_ = -config_.ramp_time;
-  }
   if (!landed_ && normal_force[landing] > config_.touchdown_force) {
     landed_ = true;
     landed_at_ = phase.t;

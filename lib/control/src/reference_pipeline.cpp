@@ -22,7 +22,6 @@ ReferencePipeline::ReferencePipeline(const ControllerConfig& config, const dcm::
       timing_(config.timing),
       plan_(copy_of(plan)),
       planned_(config.timing, plan.capacity()),
-      adapted_(config.timing, plan.capacity()),
       adjuster_(config.timing, config.virtual_foot, config.step_limits),
       swing_(config.swing) {
   planned_.update(plan_);
@@ -91,22 +90,22 @@ const PipelineOutput& ReferencePipeline::update(const PipelineInput& in) {
     const std::size_t k = phase.step + 1;
     out_.swing_side = plan_[k].side;
     const bool adjusted = out_.adjustment && out_.adjustment->adjusted_footstep == k;
-    out_.p_W_swing_target = adjusted ? out_.adjustment->p_W_adjusted : plan_[k].p_W;
+    const Eigen::Vector3d desired = adjusted ? out_.adjustment->p_W_adjusted : plan_[k].p_W;
     const double t_swing = dcm::clamped_local_time(timing_, phase);
-    out_.swing = swing_.update(t_swing, out_.p_W_swing_target, plan_[k].yaw);
+    out_.swing = swing_.update(t_swing, desired, plan_[k].yaw);
+    // Where the foot is really sent: the swing reference stops following the
+    // adjustment near touchdown, and so does the waypoint; the DCM law takes the rest.
+    out_.p_W_swing_target << swing_.target_xy(), desired.z();
+    const Eigen::Vector3d v_push = out_.p_W_swing_target + Eigen::Vector3d(0, 0, timing_.dz);
     if (strategy_.stumble_recovery) {
-      const Eigen::Vector3d v_push = out_.p_W_swing_target + Eigen::Vector3d(0, 0, timing_.dz);
       const Eigen::Vector3d r_err = in.p_W_sole[side_index(out_.swing_side)] - out_.swing.p_W;
       waypoint = dcm::VrpWaypointOverride{k, dcm::stumble_adapted_vrp(v_push, r_err, t_swing, timing_.t_ss)};
+    } else if (adjusted) {
+      waypoint = dcm::VrpWaypointOverride{k, v_push};
     }
   }
 
-  if (waypoint) {
-    adapted_.update(plan_, waypoint);
-    out_.reference = adapted_.evaluate(phase);
-  } else {
-    out_.reference = out_.planned;
-  }
+  out_.reference = waypoint ? planned_.evaluate(phase, *waypoint) : out_.planned;
   return out_;
 }
 

@@ -51,28 +51,28 @@ const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& 
   in.t = t;
   in.xi_W = xi_W;
   for (int i = 0; i < 2; ++i) in.p_W_sole[i] = frames_.X_W_sole[i].translation();
-  out_ = &pipeline_.update(in);
+  const PipelineOutput& out = pipeline_.update(in);
 
-  const Eigen::Vector3d v_W_cmd = dcm::dcm_tracking_vrp(out_->reference, xi_W, config_.gains.k_xi, b_);
+  const Eigen::Vector3d v_W_cmd = dcm::dcm_tracking_vrp(out.reference, xi_W, config_.gains.k_xi, b_);
   WholeBodyTask task;
   task.F_W = dcm::desired_contact_force(p_W_com, v_W_cmd, mass_, b_);
-  task.heading = heading_at(pipeline_.plan(), out_->phase, config_.timing);
-  task.contacts = contacts_.update(out_->phase, pipeline_.plan(), normal_force);
-  task.swing = out_->swing;
+  task.heading = heading_at(pipeline_.plan(), out.phase, config_.timing);
+  task.contacts = contacts_.update(out.phase, pipeline_.plan(), normal_force);
+  task.swing = out.swing;
   const Eigen::VectorXd& tau = wbc_.compute(data_, q, v, frames_, task);
 
   log_.t = t;
-  log_.phase = out_->phase;
+  log_.phase = out.phase;
   log_.p_W_com = p_W_com;
   log_.xi_W = xi_W;
-  log_.xi_W_plan = out_->planned.xi_W;
-  log_.xi_W_ref = out_->reference.xi_W;
-  log_.v_W_ref = out_->reference.v_W;
+  log_.xi_W_plan = out.planned.xi_W;
+  log_.xi_W_ref = out.reference.xi_W;
+  log_.v_W_ref = out.reference.v_W;
   log_.v_W_cmd = v_W_cmd;
   log_.p_W_sole = in.p_W_sole;
   for (int i = 0; i < 2; ++i) log_.f_W_foot[i] = wbc_.wrenches().feet[i].f_W;
-  log_.dp = out_->adjustment && out_->adjustment->adjusted_footstep
-                ? Eigen::Vector2d((out_->adjustment->p_W_adjusted - out_->adjustment->p_W_nominal).head<2>())
+  log_.dp = out.adjustment && out.adjustment->adjusted_footstep
+                ? Eigen::Vector2d((out.adjustment->p_W_adjusted - out.adjustment->p_W_nominal).head<2>())
                 : Eigen::Vector2d::Zero();
   log_.cmp_saturated = wbc_.wrenches().cmp_saturated;
   return tau;

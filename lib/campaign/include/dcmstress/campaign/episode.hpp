@@ -7,10 +7,11 @@
 /// than a foot touches the ground, the pelvis is too low, or the CoM is too
 /// far outside the support); `error` when the controller or the simulator
 /// throws or the state or the torques stop being finite; otherwise, at the
-/// judgement time (Termination), `recovered` if the DCM tracking error is
-/// within its bound, else `fell` with reason `dcm_error`. The judgement time
-/// is settle_time after the end of the last perturbation, or after the end of
-/// the walk when there is none or walk_to_end is set.
+/// judgement time (Termination), `recovered` if the DCM has stayed within
+/// dcm_error_bound of the planned DCM (the plan as updated at touchdowns) for
+/// the last hold_time, else `fell` with reason `dcm_error`. The judgement time
+/// is settle_time after the end of the walk, or after the last perturbation
+/// when walk_to_end is false, and at most max_time (reason `max_time`).
 
 #include <optional>
 #include <string>
@@ -41,7 +42,8 @@ struct TouchdownRecord {
 
 struct EpisodeResult {
   Outcome outcome = Outcome::Error;
-  std::string reason;                 ///< fall reason, "walk_completed", "settled", "dcm_error" or the error
+  std::string reason;                 ///< fall reason, "walk_completed", "settled", "max_time", "dcm_error"
+                                      ///< or the error
   std::optional<double> fall_time;    ///< s, episode time of the fall
   double end_time = 0.0;              ///< s, episode time at which the episode ended
   int steps_completed = 0;            ///< touchdowns

@@ -22,7 +22,7 @@ class EpisodeRecorder : public EpisodeObserver {
   const EpisodeTimeline& timeline() const { return timeline_; }
   /// The time series as CSV, one row per tick, header first.
   std::string csv() const;
-  /// DCM x and y against the planned and reference DCM, touchdowns and the push window.
+  /// DCM x and y against the planned and reference DCM, phase changes and the perturbation windows.
   std::string figure_svg(const std::string& title) const;
 
  private:

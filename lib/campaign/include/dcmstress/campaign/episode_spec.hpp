@@ -56,13 +56,16 @@ struct Termination {
   bool walk_to_end = true;      ///< judge only after the whole walk; false: judge settle_time
                                 ///< after the last perturbation (faster, but a robot that
                                 ///< stumbles on later can be judged recovered)
-  double dcm_error_bound = 0.05; ///< m, recovered only if |xi - xi_ref| is below this at the end
+  double dcm_error_bound = 0.05; ///< m, recovered only if |xi - xi_plan| (the plan as updated at
+                                 ///< touchdowns) stayed below this for hold_time before the end
+  double hold_time = 0.5;        ///< s
   double max_time = 120.0;      ///< s of simulated time at most
 };
 
 struct EpisodeSpec {
   std::filesystem::path robot = "robots/toro";
-  control::GaitSpec gait;
+  control::GaitSpec gait;        ///< its step_width is replaced by `step_width` below
+  std::optional<double> step_width;  ///< m between the foot centres; default: the robot's stance
   double t_ss = 0.5;             ///< s, single support
   double t_ds = 0.1;             ///< s, double support
   double swing_apex = 0.06;      ///< m, swing-foot lift

@@ -10,8 +10,8 @@
 ///   task until its normal force exceeds the touchdown threshold, then its
 ///   share limit ramps from 0 to 1 over ramp_time. The foot that lifts next
 ///   (footstep i) ramps from 1 to 0 over the last ramp_time of the phase, once
-///   the other foot has landed; before the walk, in the final double support
-///   and at rest both feet carry load.
+///   the other foot has landed; in the final double support it keeps its
+///   load. Before the walk and at rest both feet carry load.
 
 #include <array>
 

@@ -17,9 +17,18 @@
 /// several recovery steps can follow one another. With stumble recovery on,
 /// the touchdown error (the measured sole position minus the target) then
 /// moves footstep i+1 alone: the jump version of the VRP adaptation (eq. (27)),
-/// which eq. (28) has already reached at t = T_SS, so the reference stays
-/// continuous. With stumble recovery off the waypoint stays where the foot was
-/// meant to land, whatever the touchdown error (the paper's comparison).
+/// which eq. (28) has reached at t = T_SS. With stumble recovery off the
+/// footstep stays where the foot was sent (the paper's comparison). The
+/// single support's reference moves footstep i+1 alone (eq. (24)), so moving
+/// the later footsteps at touchdown steps the reference by
+/// (1 - alpha_DS0) gamma_DS0 gamma_SS0 dp (0.12 dp at 0.5/0.1 s); the DCM
+/// law absorbs it. Landing footstep i+1 alone, without moving the rest,
+/// avoids the step but was measured to recover backward pushes only up to
+/// 20 instead of 30 N s: the robot then has to catch up with the old plan.
+///
+/// Near touchdown the swing reference stops following the adjustment
+/// (SwingConfig::freeze_time); from then on the waypoint of the landing foot
+/// stays at the frozen target too, and the DCM law takes what is left.
 
 #include <array>
 #include <optional>
@@ -66,14 +75,16 @@ class ReferencePipeline {
  public:
   /// plan: the footsteps (index convention of dcm/footstep_plan.hpp); its
   /// capacity bounds every later update. @throws std::invalid_argument on an
-  /// invalid timing, foot polygon or limits, std::length_error on a plan of
-  /// fewer than 3 footsteps.
+  /// invalid timing, foot polygon or limits or a plan of capacity below 3,
+  /// std::length_error on a plan of fewer than 3 footsteps.
   ReferencePipeline(const ControllerConfig& config, const dcm::FootstepPlan& plan);
 
   /// One tick. Calls come with increasing t. Allocation-free.
   const PipelineOutput& update(const PipelineInput& in);
 
   const dcm::FootstepPlan& plan() const noexcept { return plan_; }
+  /// The output of the last update().
+  const PipelineOutput& output() const noexcept { return out_; }
   const dcm::ReferenceGenerator& planned_generator() const noexcept { return planned_; }
   /// s, the walk time at which the robot rests at the end point.
   double duration() const noexcept { return planned_.duration(); }
@@ -86,7 +97,6 @@ class ReferencePipeline {
   dcm::Timing timing_;
   dcm::FootstepPlan plan_;
   dcm::ReferenceGenerator planned_;
-  dcm::ReferenceGenerator adapted_;
   dcm::StepAdjuster adjuster_;
   SwingTrajectory swing_;
   std::optional<dcm::Phase> last_phase_;

@@ -41,6 +41,8 @@ class WalkingController {
   /// @throws std::invalid_argument / std::length_error on an invalid config or plan.
   WalkingController(const model::Model& model, const ControllerConfig& config, const dcm::FootstepPlan& plan,
                     const Eigen::VectorXd& q_nominal);
+  WalkingController(const WalkingController&) = delete;
+  WalkingController& operator=(const WalkingController&) = delete;
 
   /// One control tick at walk time t (the plan's time; < 0 before the walk):
   /// q (7 + n), v (6 + n), normal_force of the left and right foot, N.
@@ -49,7 +51,7 @@ class WalkingController {
                               const std::array<double, 2>& normal_force);
 
   const TickLog& log() const noexcept { return log_; }
-  const PipelineOutput& pipeline_output() const noexcept { return *out_; }
+  const PipelineOutput& pipeline_output() const noexcept { return pipeline_.output(); }
   const ReferencePipeline& pipeline() const noexcept { return pipeline_; }
   double mass() const noexcept { return mass_; }
 
@@ -63,7 +65,6 @@ class WalkingController {
   ContactSchedule contacts_;
   WholeBodyController wbc_;
   MeasuredFrames frames_;
-  const PipelineOutput* out_ = nullptr;
   TickLog log_;
 };
 
