@@ -154,6 +154,12 @@ TEST_CASE("robot.toml errors name the file, the line and the key") {
 
 TEST_CASE("robot.toml names checked against the URDF are errors naming the key") {
   const std::filesystem::path file = kToro / "robot.toml";
+  SECTION("an unknown torso link") {
+    const RobotConfig config =
+        parse_robot_config(toro_toml_with("torso_link = \"torso\"", "torso_link = \"chest\""), file, kToro);
+    CHECK_THAT(input_error_message([&] { build_robot_model(config); }),
+               Contains(file.string()) && Contains("controller.torso_link") && Contains("no link 'chest'"));
+  }
   SECTION("an unknown foot link") {
     const RobotConfig config = parse_robot_config(toro_toml_with("link = \"l_foot\"", "link = \"l_fot\""), file, kToro);
     CHECK_THAT(input_error_message([&] { build_robot_model(config); }),

@@ -47,6 +47,7 @@ control::ControllerConfig controller_config(const RobotConfig& config, double t_
   c.step_limits = dcm::StepLimits{config.step_limits.x, config.step_limits.y, config.step_limits.min_foot_distance};
   c.frames.left_sole = std::string(kLeftSoleFrame);
   c.frames.right_sole = std::string(kRightSoleFrame);
+  c.frames.torso = config.torso_link;
   c.wrench.friction = 0.7 * config.sim.foot_friction * config.sim.ground_friction;
   return c;
 }

@@ -83,7 +83,8 @@ RobotConfig parse_robot_config(const std::string& toml_text, const std::filesyst
   config.step_limits.min_foot_distance = limits.number("min_foot_distance", 0.0, 2.0, "m");
 
   StrictTomlTable gains =
-      root.table("controller", {"k_xi", "swing_frequency", "torso_kp", "torso_kd", "posture_frequency"});
+      root.table("controller", {"torso_link", "k_xi", "swing_frequency", "torso_kp", "torso_kd", "posture_frequency"});
+  config.torso_link = gains.string("torso_link");
   control::Gains& c = config.controller;
   c.k_xi.setConstant(gains.number("k_xi", 0.0, 20.0, "1/s", true));
   c.swing_frequency = gains.number("swing_frequency", 0.0, 200.0, "rad/s", true);

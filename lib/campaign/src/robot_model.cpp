@@ -32,6 +32,10 @@ model::Model build_robot_model(const RobotConfig& config) {
   };
   check_link(config.feet.left, "feet.left.link");
   check_link(config.feet.right, "feet.right.link");
+  if (!urdf_model.find_frame(config.torso_link)) {
+    throw InputError(config.file.string() + ": controller.torso_link: the URDF " + config.urdf.string() +
+                     " has no link '" + config.torso_link + "'");
+  }
   const std::array<model::FrameSpec, 2> soles{
       model::FrameSpec{std::string(kLeftSoleFrame), config.feet.left.link, sole_placement(config.feet.left)},
       model::FrameSpec{std::string(kRightSoleFrame), config.feet.right.link, sole_placement(config.feet.right)}};

@@ -68,6 +68,7 @@ struct RobotConfig {
   StanceConfig stance;
   StepLimits step_limits;
   control::Gains controller;   ///< default gains of the walking controller
+  std::string torso_link = "torso";  ///< URDF link whose orientation the torso task holds upright
   SimConfig sim;
 };
 

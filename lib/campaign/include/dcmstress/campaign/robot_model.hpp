@@ -22,8 +22,9 @@ inline constexpr double kComHeightTolerance = 0.02;
 
 /// The URDF's model with the frames l_sole and r_sole (feet.*.sole_offset,
 /// axes of the foot link).
-/// @throws dcmstress::InputError naming robot.toml and feet.left.link or
-///   feet.right.link when the URDF has no such link, and the URDF's own errors.
+/// @throws dcmstress::InputError naming robot.toml and feet.left.link,
+///   feet.right.link or controller.torso_link when the URDF has no such link,
+///   and the URDF's own errors.
 model::Model build_robot_model(const RobotConfig& config);
 
 /// The stance of robot.toml on that model (sole frames, knee joints, knee bend, step width).
