@@ -34,12 +34,20 @@ double max_touchdown_error(const EpisodeResult& r) {
   return e;
 }
 
+double max_touchdown_yaw_error(const EpisodeResult& r) {
+  double e = 0.0;
+  for (const auto& td : r.touchdowns) e = std::max(e, td.yaw_error());
+  return e;
+}
+
 void check_walk(const EpisodeSpec& spec) {
   const EpisodeResult r = run_episode(toro(), spec);
-  INFO("reason " << r.reason << ", rms " << r.rms_dcm_error << ", max touchdown error " << max_touchdown_error(r));
+  INFO("reason " << r.reason << ", rms " << r.rms_dcm_error << ", max touchdown error " << max_touchdown_error(r)
+                  << " m, " << max_touchdown_yaw_error(r) << " rad");
   REQUIRE(r.outcome == Outcome::Recovered);
   CHECK(r.steps_completed == spec.gait.steps + 1);
   CHECK(max_touchdown_error(r) < 0.02);
+  CHECK(max_touchdown_yaw_error(r) < 0.05);
   CHECK(r.rms_dcm_error < 0.015);
 }
 

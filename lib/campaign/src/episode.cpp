@@ -175,7 +175,7 @@ EpisodeResult run_episode(const RobotAssets& robot, const EpisodeSpec& spec, Epi
       }
       result.max_step_adjustment = std::max(result.max_step_adjustment, log.dp.norm());
       if (const auto& td = controller.pipeline_output().touchdown) {
-        result.touchdowns.push_back({td->footstep, t, td->p_W_target, td->p_W_landed});
+        result.touchdowns.push_back({td->footstep, t, td->p_W_target, td->p_W_landed, td->yaw_target, td->yaw_landed});
         ++result.steps_completed;
       }
       if (observer) {

@@ -86,7 +86,8 @@ nlohmann::json summary_json(const EpisodeSpec& spec, const EpisodeResult& r) {
   for (const TouchdownRecord& td : r.touchdowns) {
     j["touchdown_errors"].push_back(td.error());
     j["touchdowns"].push_back(
-        {{"footstep", td.footstep}, {"t", td.t}, {"target", vec(td.p_W_target)}, {"landed", vec(td.p_W_landed)}});
+        {{"footstep", td.footstep}, {"t", td.t}, {"target", vec(td.p_W_target)}, {"landed", vec(td.p_W_landed)},
+         {"yaw_target", td.yaw_target}, {"yaw_landed", td.yaw_landed}});
   }
   j["strategy"] = control::strategy_name(spec.strategy);
   j["gait"] = {{"steps", spec.gait.steps},       {"step_length", spec.gait.step_length},

@@ -52,6 +52,8 @@ void ReferencePipeline::on_phase_change(const dcm::Phase& phase, const PipelineI
     td.footstep = k;
     td.p_W_target = out_.p_W_swing_target;
     td.p_W_landed = in.p_W_sole[side_index(plan_[k].side)];
+    td.yaw_target = plan_[k].yaw;
+    td.yaw_landed = in.yaw_sole[side_index(plan_[k].side)];
     // The push adjustment moves the rest of the walk with it; the stumble
     // error (landed - target) moves this footstep's waypoint only (eq. (27)).
     Eigen::Vector3d p_target = td.p_W_target;

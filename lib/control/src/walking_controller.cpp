@@ -50,7 +50,11 @@ const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& 
   PipelineInput in;
   in.t = t;
   in.xi_W = xi_W;
-  for (int i = 0; i < 2; ++i) in.p_W_sole[i] = frames_.X_W_sole[i].translation();
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Isometry3d& X = frames_.X_W_sole[i];
+    in.p_W_sole[i] = X.translation();
+    in.yaw_sole[i] = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
+  }
   const PipelineOutput& out = pipeline_.update(in);
 
   const Eigen::Vector3d v_W_cmd = dcm::dcm_tracking_vrp(out.reference, xi_W, config_.gains.k_xi, b_);

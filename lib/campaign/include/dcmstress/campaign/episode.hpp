@@ -13,6 +13,8 @@
 /// is settle_time after the end of the walk, or after the last perturbation
 /// when walk_to_end is false, and at most max_time (reason `max_time`).
 
+#include <cmath>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -37,7 +39,10 @@ struct TouchdownRecord {
   double t = 0.0;                                        ///< s, episode time
   Eigen::Vector3d p_W_target = Eigen::Vector3d::Zero();  ///< m
   Eigen::Vector3d p_W_landed = Eigen::Vector3d::Zero();  ///< m
+  double yaw_target = 0.0;                               ///< rad
+  double yaw_landed = 0.0;                               ///< rad
   double error() const { return (p_W_landed - p_W_target).head<2>().norm(); }  ///< m, in xy
+  double yaw_error() const { return std::abs(std::remainder(yaw_landed - yaw_target, 2.0 * std::numbers::pi)); }  ///< rad
 };
 
 struct EpisodeResult {

@@ -50,6 +50,7 @@ struct PipelineInput {
   Eigen::Vector3d xi_W = Eigen::Vector3d::Zero();    ///< m, measured DCM
   std::array<Eigen::Vector3d, 2> p_W_sole{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
                                                      ///< m, measured sole centres, left and right
+  std::array<double, 2> yaw_sole{0.0, 0.0};          ///< rad, measured sole headings, left and right
 };
 
 /// A footstep taken as landed at the start of a double support.
@@ -57,6 +58,8 @@ struct Touchdown {
   std::size_t footstep = 0;
   Eigen::Vector3d p_W_target = Eigen::Vector3d::Zero();  ///< m, where the swing foot was sent
   Eigen::Vector3d p_W_landed = Eigen::Vector3d::Zero();  ///< m, measured sole centre
+  double yaw_target = 0.0;                               ///< rad, planned heading
+  double yaw_landed = 0.0;                               ///< rad, measured heading
 };
 
 struct PipelineOutput {
