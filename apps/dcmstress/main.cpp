@@ -1,6 +1,7 @@
 /// @file
 /// dcmstress: the CLI. Thin: parses, calls the libraries, reports.
-/// Exit status: 0 success, 1 internal failure, 2 bad input (CLI, file, config).
+/// Exit status: 0 success, 1 internal failure, 2 bad input (CLI, file, config),
+/// 130 interrupted (Ctrl-C) with the work done so far kept.
 
 #include <exception>
 #include <iostream>
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
   dcmstress::app::add_step_adjust_command(app);
   dcmstress::app::add_robot_command(app);
   dcmstress::app::add_episode_command(app);
+  dcmstress::app::add_run_command(app);
+  dcmstress::app::add_merge_command(app);
 
   try {
     app.parse(argc, argv);
@@ -35,6 +38,9 @@ int main(int argc, char** argv) {
   } catch (const dcmstress::InputError& e) {
     std::cerr << "dcmstress: " << e.what() << "\n";
     return 2;
+  } catch (const dcmstress::app::Interrupted& e) {
+    std::cerr << "dcmstress: " << e.what() << "\n";
+    return 130;
   } catch (const std::exception& e) {
     std::cerr << "dcmstress: internal error: " << e.what() << "\n";
     return 1;

@@ -3,12 +3,15 @@
 #include <numbers>
 
 #include "dcmstress/input_error.hpp"
+#include "episode_toml_sections.hpp"
 #include "strict_toml_table.hpp"
 
 namespace dcmstress::campaign {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+
+}  // namespace
 
 void read_gait(StrictTomlTable t, EpisodeSpec& spec) {
   control::GaitSpec& g = spec.gait;
@@ -21,6 +24,15 @@ void read_gait(StrictTomlTable t, EpisodeSpec& spec) {
   if (t.has("t_ds")) spec.t_ds = t.number("t_ds", 0.02, 5.0, "s");
   if (t.has("swing_apex")) spec.swing_apex = t.number("swing_apex", 0.0, 0.3, "m");
 }
+
+void read_termination(StrictTomlTable t, Termination& termination) {
+  if (t.has("settle_time")) termination.settle_time = t.number("settle_time", 0.0, 60.0, "s");
+  if (t.has("walk_to_end")) termination.walk_to_end = t.boolean("walk_to_end");
+  if (t.has("dcm_error_bound")) termination.dcm_error_bound = t.number("dcm_error_bound", 0.0, 1.0, "m", true);
+  if (t.has("max_time")) termination.max_time = t.number("max_time", 0.0, 3600.0, "s", true);
+}
+
+namespace {
 
 /// Timing, direction, magnitude and duration of a perturbation.
 Perturbation read_perturbation(StrictTomlTable& t, bool single_support_only) {
@@ -63,9 +75,7 @@ EpisodeSpec parse_episode_spec(const std::string& toml_text, const std::filesyst
   if (root.has("stumble_recovery")) spec.strategy.stumble_recovery = root.boolean("stumble_recovery");
   if (root.has("stand_time")) spec.stand_time = root.number("stand_time", 0.0, 60.0, "s");
   if (root.has("gait")) {
-    read_gait(root.table("gait", {"steps", "step_length", "step_lateral", "step_width", "turn_deg", "t_ss", "t_ds",
-                                  "swing_apex"}),
-              spec);
+    read_gait(root.table("gait", kGaitKeys), spec);
   }
   if (root.has("push")) {
     StrictTomlTable t = root.table("push", {"link", "step", "phase", "offset", "direction_deg", "impulse", "force",
@@ -83,13 +93,7 @@ EpisodeSpec parse_episode_spec(const std::string& toml_text, const std::filesyst
     d.force = read_perturbation(t, true);
     spec.swing_disturbance = d;
   }
-  if (root.has("termination")) {
-    StrictTomlTable t = root.table("termination", {"settle_time", "walk_to_end", "dcm_error_bound", "max_time"});
-    if (t.has("settle_time")) spec.termination.settle_time = t.number("settle_time", 0.0, 60.0, "s");
-    if (t.has("walk_to_end")) spec.termination.walk_to_end = t.boolean("walk_to_end");
-    if (t.has("dcm_error_bound")) spec.termination.dcm_error_bound = t.number("dcm_error_bound", 0.0, 1.0, "m", true);
-    if (t.has("max_time")) spec.termination.max_time = t.number("max_time", 0.0, 3600.0, "s", true);
-  }
+  if (root.has("termination")) read_termination(root.table("termination", kTerminationKeys), spec.termination);
   return spec;
 }
 

@@ -100,7 +100,7 @@ void StrictTomlTable::fail(std::string_view key, const toml::node* node, const s
   throw InputError(out.str());
 }
 
-const toml::node& StrictTomlTable::required(std::string_view key) {
+const toml::node& StrictTomlTable::required(std::string_view key) const {
   assert(std::find(allowed_.begin(), allowed_.end(), key) != allowed_.end());
   const toml::node* node = table_.get(key);
   if (!node) {
@@ -170,6 +170,35 @@ Eigen::Matrix<double, N, 1> StrictTomlTable::vector(std::string_view key, double
 
 template Eigen::Matrix<double, 2, 1> StrictTomlTable::vector<2>(std::string_view, double, double, std::string_view, bool);
 template Eigen::Matrix<double, 3, 1> StrictTomlTable::vector<3>(std::string_view, double, double, std::string_view, bool);
+
+std::vector<double> StrictTomlTable::numbers(std::string_view key, std::size_t min_size, double lower, double upper,
+                                             std::string_view unit, bool open_lower) {
+  const toml::node& node = required(key);
+  const toml::array* array = node.as_array();
+  if (!array || array->size() < min_size) {
+    fail(key, &node, "expected an array of at least " + std::to_string(min_size) + " numbers in " +
+                         range_text(lower, upper, unit, open_lower));
+  }
+  std::vector<double> out;
+  for (const toml::node& element : *array) {
+    out.push_back(checked_number(key, element, lower, upper, unit, open_lower));
+  }
+  return out;
+}
+
+std::vector<std::string> StrictTomlTable::strings(std::string_view key, std::size_t min_size) {
+  const toml::node& node = required(key);
+  const toml::array* array = node.as_array();
+  if (!array || array->size() < min_size) {
+    fail(key, &node, "expected an array of at least " + std::to_string(min_size) + " strings");
+  }
+  std::vector<std::string> out;
+  for (const toml::node& element : *array) {
+    if (!element.is_string()) fail(key, &element, "expected a string, got " + type_name(element));
+    out.push_back(element.as_string()->get());
+  }
+  return out;
+}
 
 std::vector<Eigen::Vector2d> StrictTomlTable::points(std::string_view key, std::size_t min_points, double lower,
                                                      double upper, std::string_view unit) {

@@ -33,6 +33,8 @@ class StrictTomlTable {
 
   /// Whether the table has the key (for optional keys).
   bool has(std::string_view key) const { return table_.get(key) != nullptr; }
+  /// The TOML type of a present key (for values that may take several forms).
+  toml::node_type type(std::string_view key) const { return required(key).type(); }
 
   /// A required sub-table with its allowed keys.
   StrictTomlTable table(std::string_view key, Keys allowed);
@@ -47,6 +49,11 @@ class StrictTomlTable {
   template <int N>
   Eigen::Matrix<double, N, 1> vector(std::string_view key, double lower, double upper, std::string_view unit,
                                      bool open_lower = false);
+  /// A required array of at least `min_size` numbers, each in [lower, upper].
+  std::vector<double> numbers(std::string_view key, std::size_t min_size, double lower, double upper,
+                              std::string_view unit, bool open_lower = false);
+  /// A required array of at least `min_size` strings.
+  std::vector<std::string> strings(std::string_view key, std::size_t min_size);
   /// A required array of at least `min_points` [x, y] pairs, each coordinate in [lower, upper].
   std::vector<Eigen::Vector2d> points(std::string_view key, std::size_t min_points, double lower, double upper,
                                       std::string_view unit);
@@ -61,7 +68,7 @@ class StrictTomlTable {
   [[noreturn]] void error(std::string_view key, const std::string& what) const { fail(key, table_.get(key), what); }
 
  private:
-  const toml::node& required(std::string_view key);
+  const toml::node& required(std::string_view key) const;
   [[noreturn]] void fail(std::string_view key, const toml::node* node, const std::string& what) const;
   double checked_number(std::string_view key, const toml::node& node, double lower, double upper,
                         std::string_view unit, bool open_lower) const;

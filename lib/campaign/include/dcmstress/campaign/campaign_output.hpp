@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// The output folder of a campaign run:
+///   campaign.toml   the campaign file as given (merge reads it back)
+///   campaign.json   the resolved campaign: every default filled in, grids expanded
+///   manifest.json   build, host, times, threads, shard, counts
+///   journal.csv     rows in completion order (journal.hpp)
+///   episodes.csv    the same rows sorted by index
+///   recovery.csv    per strategy and bin: n, recovered, rate, Wilson 95 % interval
+///   summary.json    per strategy totals
+///   report.md       the tables
+///   recovery_<strategy>.svg, difference_<b>_minus_<a>.svg
+/// Everything but manifest.json depends only on the campaign and its
+/// episodes, never on threads, shards or completion order.
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dcmstress/campaign/campaign_runner.hpp"
+#include "dcmstress/campaign/campaign_spec.hpp"
+#include "dcmstress/campaign/episode_record.hpp"
+
+namespace dcmstress::campaign {
+
+/// campaign.json's text.
+std::string resolved_campaign_json(const CampaignSpec& spec);
+
+/// What to do with an output folder that already holds results.
+enum class ExistingResults {
+  Refuse,   ///< only an empty or missing folder is used
+  Resume,   ///< the same campaign's results are continued
+  Replace,  ///< the campaign files of whatever campaign is there are removed first
+};
+
+/// Creates `out` or checks it may be used; copies the campaign file to
+/// campaign.toml and writes campaign.json.
+/// @throws dcmstress::InputError if it holds results it may not touch.
+void prepare_output_folder(const std::filesystem::path& out, const CampaignSpec& spec,
+                           const std::filesystem::path& campaign_file, ExistingResults mode);
+
+struct RunInfo {
+  std::string command;         ///< the command line
+  std::string started, ended;  ///< UTC, ISO 8601
+  unsigned threads = 1;
+  Shard shard;
+  RunReport report;
+  bool interrupted = false;
+};
+
+/// UTC now, ISO 8601 to the second.
+std::string utc_now();
+
+/// manifest.json.
+void write_manifest(const std::filesystem::path& out, const CampaignSpec& spec, const RunInfo& info);
+
+/// episodes.csv, recovery.csv, summary.json, report.md and the plots, from
+/// the records (any order; each index once).
+void write_results(const std::filesystem::path& out, const CampaignSpec& spec, std::vector<EpisodeRecord> records);
+
+/// The Markdown tables of report.md (also printed by `dcmstress run`).
+std::string results_markdown(const CampaignSpec& spec, const std::vector<EpisodeRecord>& records);
+
+}  // namespace dcmstress::campaign

@@ -1,0 +1,47 @@
+#pragma once
+/// @file
+/// The episodes of a campaign, by index. A case is one combination of the
+/// list parameters and one draw of the distributions; every strategy runs
+/// every case, so episodes pair across strategies:
+///
+///   episode index = case index x strategies + strategy index
+///   case index    = combination x samples + sample
+///
+/// with the lists combined like nested loops in column order (the last list
+/// varies fastest). The distributions of a case are drawn, in column order,
+/// from CounterRandom(seed, case index): an episode's parameters depend on
+/// (seed, episode index) alone.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "dcmstress/campaign/campaign_spec.hpp"
+
+namespace dcmstress::campaign {
+
+struct RobotAssets;
+
+/// Cases x strategies.
+std::size_t episode_count(const CampaignSpec& spec);
+/// Combinations of the lists x samples.
+std::size_t case_count(const CampaignSpec& spec);
+
+/// The value of every parameter (column order) of a case.
+std::vector<double> case_values(const CampaignSpec& spec, std::size_t case_index);
+
+/// The episode of a strategy on a case with these parameter values.
+EpisodeSpec episode_spec(const CampaignSpec& spec, std::size_t strategy, const std::vector<double>& values);
+
+/// The base episode with the robot's stance width unless the file gave one.
+CampaignSpec with_robot_defaults(CampaignSpec spec, const RobotAssets& robot);
+
+/// Checks every case against the walk (perturbations inside it, on a known
+/// link) before any episode runs.
+/// @throws dcmstress::InputError naming `file`, the case and its values.
+void validate_cases(const CampaignSpec& spec, const RobotAssets& robot, const std::string& file);
+
+/// The shortest decimal text that reads back as exactly `value`.
+std::string round_trip_text(double value);
+
+}  // namespace dcmstress::campaign

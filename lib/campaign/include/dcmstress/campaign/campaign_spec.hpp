@@ -1,0 +1,74 @@
+#pragma once
+/// @file
+/// A campaign: one base episode (robot, gait, termination), the strategies
+/// to compare, and for each perturbation parameter a fixed value, a list
+/// (grids are expanded to lists) or a distribution. campaign_toml.hpp reads
+/// it from a file (schema: campaigns/campaign-example.toml); campaign_plan.hpp
+/// enumerates its episodes.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "dcmstress/campaign/episode_spec.hpp"
+#include "dcmstress/control/strategy.hpp"
+
+namespace dcmstress::campaign {
+
+/// Uniform on [min, max] (integer parameters: each integer in it equally likely).
+struct Uniform {
+  double min = 0.0;
+  double max = 0.0;
+};
+
+/// Normal(mean, sd) truncated to [min, max] (redrawn until inside).
+struct Normal {
+  double mean = 0.0;
+  double sd = 0.0;
+  double min = 0.0;
+  double max = 0.0;
+};
+
+/// Values (one for a fixed value, a list, or an expanded grid), or a distribution.
+using ParameterSource = std::variant<std::vector<double>, Uniform, Normal>;
+
+/// What a perturbation parameter sets.
+enum class ParameterTarget { Step, Phase, Offset, Fraction, DirectionDeg, Impulse, Duration };
+
+/// One sampled column of episodes.csv, e.g. "push.impulse".
+struct Parameter {
+  std::string name;                  ///< "<perturbation>.<key>"
+  ParameterTarget target = ParameterTarget::Impulse;
+  bool swing = false;                ///< of the swing-foot disturbance, else of the push
+  ParameterSource source;
+  std::vector<std::string> labels;   ///< for categorical values (phase: "SS", "DS"), indexed by value
+
+  bool is_list() const { return std::holds_alternative<std::vector<double>>(source); }
+  const std::vector<double>& values() const { return std::get<std::vector<double>>(source); }
+  /// The text of a value as written in episodes.csv (a label, or the shortest round-trip decimal).
+  std::string format(double value) const;
+};
+
+/// The two parameters recovery.csv and the plots bin by, and their bin edges
+/// (empty: one bin per value of a list parameter).
+struct TableAxis {
+  std::string parameter;       ///< a Parameter name; empty: no binning along this axis
+  std::vector<double> edges;   ///< ascending; bin j is [edges[j], edges[j+1]), the last one closed
+};
+
+struct CampaignSpec {
+  EpisodeSpec base;                          ///< robot, gait, termination; push and swing_disturbance
+                                             ///< when the campaign has them (values set per episode)
+  bool step_width_given = false;             ///< else the robot's stance width is used
+  std::vector<control::Strategy> strategies; ///< compared on the same perturbations
+  std::uint64_t seed = 1;
+  std::size_t samples = 1;                   ///< draws of the distributions per combination of the lists
+  std::vector<Parameter> parameters;         ///< in column order
+  TableAxis x, y;
+};
+
+}  // namespace dcmstress::campaign

@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// One finished episode of a campaign, and its row of episodes.csv (also the
+/// line of the journal): index, strategy, every parameter, outcome, reason,
+/// fall_time (empty if none), end_time, steps_completed, max_dcm_error,
+/// rms_dcm_error, max_step_adjustment, max_touchdown_error (s, m). Numbers
+/// are the shortest decimals that read back exactly, so a row parsed and
+/// written again is byte-identical.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dcmstress/campaign/campaign_spec.hpp"
+#include "dcmstress/campaign/episode.hpp"
+
+namespace dcmstress::campaign {
+
+struct EpisodeRecord {
+  std::size_t index = 0;
+  std::size_t strategy = 0;            ///< index into CampaignSpec::strategies
+  std::vector<double> values;          ///< one per parameter, column order
+  Outcome outcome = Outcome::Error;
+  std::string reason;                  ///< without commas, quotes or line breaks
+  std::optional<double> fall_time;     ///< s
+  double end_time = 0.0;               ///< s
+  int steps_completed = 0;
+  double max_dcm_error = 0.0;          ///< m
+  double rms_dcm_error = 0.0;          ///< m
+  double max_step_adjustment = 0.0;    ///< m
+  double max_touchdown_error = 0.0;    ///< m, over the touchdowns
+};
+
+/// The record of an episode's result.
+EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<double> values,
+                          const EpisodeResult& result);
+/// The record of an episode that threw (outcome error, the message as reason).
+EpisodeRecord error_record(std::size_t index, std::size_t strategy, std::vector<double> values,
+                           const std::string& message);
+
+/// The header line of episodes.csv, with its line break.
+std::string episodes_csv_header(const CampaignSpec& spec);
+/// The row of a record, with its line break.
+std::string episodes_csv_row(const CampaignSpec& spec, const EpisodeRecord& record);
+/// Parses a row (without its line break) written by episodes_csv_row.
+/// @throws dcmstress::InputError naming `where` if it is not such a row.
+EpisodeRecord parse_episodes_csv_row(const CampaignSpec& spec, std::string_view line, const std::string& where);
+
+}  // namespace dcmstress::campaign

@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// Recovery rates per strategy and bin of the table's two parameters, with
+/// Wilson score 95 % intervals. Episodes with outcome `error` are counted
+/// apart and left out of n: they say nothing about the robot.
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dcmstress/campaign/campaign_spec.hpp"
+#include "dcmstress/campaign/episode_record.hpp"
+
+namespace dcmstress::campaign {
+
+/// Wilson score interval of a binomial proportion (z = 1.96: 95 %); [0, 1] when n = 0.
+std::pair<double, double> wilson_interval(std::size_t successes, std::size_t n, double z = 1.959963984540054);
+
+/// One bin of an axis: [low, high) (the last one closed), or one value (low == high).
+struct Bin {
+  double low = 0.0, high = 0.0;
+  bool contains(double value, bool last) const {
+    return low == high ? value == low : (value >= low && (value < high || (last && value == high)));
+  }
+};
+
+struct RecoveryCell {
+  std::size_t n = 0;          ///< recovered + fell
+  std::size_t recovered = 0;
+  std::size_t errors = 0;
+  double rate() const { return n ? static_cast<double>(recovered) / static_cast<double>(n) : 0.0; }
+};
+
+struct RecoveryTable {
+  std::vector<Bin> x_bins, y_bins;  ///< one bin spanning everything when an axis has no parameter
+  /// cells[strategy][x][y]
+  std::vector<std::vector<std::vector<RecoveryCell>>> cells;
+  std::vector<RecoveryCell> totals;  ///< per strategy
+};
+
+/// The table of a campaign's records (any order).
+RecoveryTable recovery_table(const CampaignSpec& spec, const std::vector<EpisodeRecord>& records);
+
+/// recovery.csv: strategy, x and y bins (low, high), n, recovered, fell, error, rate, ci_low, ci_high.
+std::string recovery_csv(const CampaignSpec& spec, const RecoveryTable& table);
+
+/// The tables in Markdown: per strategy, rate [95 % interval] (n) over y (rows) x x (columns).
+std::string recovery_markdown(const CampaignSpec& spec, const RecoveryTable& table);
+
+}  // namespace dcmstress::campaign

@@ -1,0 +1,10 @@
+#include "dcmstress/campaign/build_info.hpp"
+
+namespace dcmstress::campaign {
+
+BuildInfo build_info() noexcept {
+  return BuildInfo{DCMSTRESS_BUILD_VERSION,  DCMSTRESS_BUILD_GIT_COMMIT, DCMSTRESS_BUILD_TYPE,
+                   DCMSTRESS_BUILD_CXX_FLAGS, DCMSTRESS_BUILD_COMPILER,  DCMSTRESS_BUILD_BULLET_VERSION};
+}
+
+}  // namespace dcmstress::campaign

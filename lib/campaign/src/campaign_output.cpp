@@ -1,0 +1,223 @@
+#include "dcmstress/campaign/campaign_output.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "dcmstress/campaign/build_info.hpp"
+#include "dcmstress/campaign/campaign_plan.hpp"
+#include "dcmstress/campaign/episode_output.hpp"
+#include "dcmstress/campaign/recovery_table.hpp"
+#include "dcmstress/campaign/svg_plot.hpp"
+#include "dcmstress/control/strategy.hpp"
+#include "dcmstress/input_error.hpp"
+#include "strict_toml_table.hpp"
+
+namespace dcmstress::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kOwnFiles{"campaign.toml", "campaign.json", "manifest.json", "journal.csv", "episodes.csv",
+                                         "recovery.csv",  "summary.json",  "report.md"};
+
+bool own_file(const fs::path& name) {
+  const std::string n = name.filename().string();
+  return std::find(kOwnFiles.begin(), kOwnFiles.end(), n) != kOwnFiles.end() ||
+         (name.extension() == ".svg" && (n.starts_with("recovery_") || n.starts_with("difference_")));
+}
+
+std::string file_name_of(const control::Strategy& strategy) {
+  std::string name = control::strategy_name(strategy);
+  std::replace(name.begin(), name.end(), '/', '_');
+  return name;
+}
+
+nlohmann::json source_json(const Parameter& p) {
+  if (p.is_list()) {
+    nlohmann::json values = nlohmann::json::array();
+    for (double v : p.values()) values.push_back(p.labels.empty() ? nlohmann::json(v) : nlohmann::json(p.format(v)));
+    return {{"values", values}};
+  }
+  if (const auto* u = std::get_if<Uniform>(&p.source)) return {{"distribution", "uniform"}, {"min", u->min}, {"max", u->max}};
+  const Normal& n = std::get<Normal>(p.source);
+  return {{"distribution", "normal"}, {"mean", n.mean}, {"sd", n.sd}, {"min", n.min}, {"max", n.max}};
+}
+
+nlohmann::json strategy_totals(const CampaignSpec& spec, const RecoveryTable& table) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t s = 0; s < spec.strategies.size(); ++s) {
+    const RecoveryCell& t = table.totals[s];
+    const auto [lo, hi] = wilson_interval(t.recovered, t.n);
+    out.push_back({{"strategy", control::strategy_name(spec.strategies[s])}, {"n", t.n}, {"recovered", t.recovered},
+                   {"fell", t.n - t.recovered}, {"errors", t.errors}, {"rate", t.rate()}, {"ci_low", lo}, {"ci_high", hi}});
+  }
+  return out;
+}
+
+std::string tick_text(const Bin& bin) {
+  if (std::isinf(bin.low)) return "all";
+  if (bin.low == bin.high) return round_trip_text(bin.low);
+  return round_trip_text(bin.low) + "-" + round_trip_text(bin.high);
+}
+
+HeatMap heat_map(const CampaignSpec& spec, const RecoveryTable& table, std::string title) {
+  HeatMap m;
+  m.title = std::move(title);
+  m.x_label = spec.x.parameter;
+  m.y_label = spec.y.parameter;
+  for (const Bin& b : table.x_bins) m.x_ticks.push_back(tick_text(b));
+  for (const Bin& b : table.y_bins) m.y_ticks.push_back(tick_text(b));
+  return m;
+}
+
+std::vector<std::vector<double>> rates(const RecoveryTable& table, std::size_t strategy) {
+  std::vector<std::vector<double>> v(table.x_bins.size(), std::vector<double>(table.y_bins.size()));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (std::size_t j = 0; j < v[i].size(); ++j) {
+      const RecoveryCell& c = table.cells[strategy][i][j];
+      v[i][j] = c.n ? c.rate() : std::numeric_limits<double>::quiet_NaN();
+    }
+  return v;
+}
+
+}  // namespace
+
+std::string resolved_campaign_json(const CampaignSpec& spec) {
+  const EpisodeSpec& b = spec.base;
+  nlohmann::json j;
+  j["robot"] = b.robot.string();
+  for (const control::Strategy& s : spec.strategies) j["strategies"].push_back(control::strategy_name(s));
+  j["seed"] = spec.seed;
+  j["samples"] = spec.samples;
+  j["episodes"] = episode_count(spec);
+  j["stand_time"] = b.stand_time;
+  j["gait"] = {{"steps", b.gait.steps}, {"step_length", b.gait.step_length}, {"step_lateral", b.gait.step_lateral},
+               {"step_width", spec.step_width_given ? nlohmann::json(b.gait.step_width) : nlohmann::json("robot stance")},
+               {"turn_rad", b.gait.turn}, {"t_ss", b.t_ss}, {"t_ds", b.t_ds}, {"swing_apex", b.swing_apex}};
+  j["termination"] = {{"settle_time", b.termination.settle_time}, {"walk_to_end", b.termination.walk_to_end},
+                      {"dcm_error_bound", b.termination.dcm_error_bound}, {"max_time", b.termination.max_time}};
+  if (b.push) {
+    const Eigen::Vector3d& p = b.push->force.point;
+    j["push"] = {{"link", b.push->link}, {"point", {p.x(), p.y(), p.z()}}};
+  }
+  if (b.swing_disturbance) {
+    const Eigen::Vector3d& p = b.swing_disturbance->force.point;
+    j["swing_disturbance"] = {{"point", b.swing_disturbance->at_sole ? nlohmann::json("sole centre") : nlohmann::json({p.x(), p.y(), p.z()})}};
+  }
+  for (const Parameter& p : spec.parameters) j["parameters"][p.name] = source_json(p);
+  j["table"] = {{"x", spec.x.parameter}, {"x_edges", spec.x.edges}, {"y", spec.y.parameter}, {"y_edges", spec.y.edges}};
+  return j.dump(2) + "\n";
+}
+
+void prepare_output_folder(const fs::path& out, const CampaignSpec& spec, const fs::path& campaign_file,
+                           ExistingResults mode) {
+  const std::string campaign_toml = read_text_file(campaign_file);
+  const std::string resolved = resolved_campaign_json(spec);
+  if (fs::exists(out) && !fs::is_directory(out)) throw InputError("--out " + out.string() + ": exists and is not a folder");
+  if (fs::exists(out) && !fs::is_empty(out)) {
+    const fs::path identity = out / "campaign.json";
+    const bool ours = fs::exists(identity);
+    const bool same = ours && read_text_file(identity) == resolved;
+    if (mode == ExistingResults::Replace) {
+      for (const auto& entry : fs::directory_iterator(out))
+        if (entry.is_regular_file() && own_file(entry.path())) fs::remove(entry.path());
+    } else if (!ours) {
+      throw InputError("--out " + out.string() + ": the folder is not empty and holds no campaign (use another folder, or --force)");
+    } else if (!same) {
+      throw InputError("--out " + out.string() + ": holds the results of another campaign (use another folder, or --force to replace them)");
+    } else if (mode == ExistingResults::Refuse) {
+      throw InputError("--out " + out.string() + ": holds results of this campaign (--resume to continue them, --force to start over)");
+    }
+  }
+  fs::create_directories(out);
+  write_file_atomically(out / "campaign.toml", campaign_toml);
+  write_file_atomically(out / "campaign.json", resolved);
+}
+
+std::string utc_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
+
+void write_manifest(const fs::path& out, const CampaignSpec& spec, const RunInfo& info) {
+  const BuildInfo build = build_info();
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  nlohmann::json j{{"tool", "dcmstress"},
+                   {"version", build.version},
+                   {"git_commit", build.git_commit},
+                   {"build_type", build.build_type},
+                   {"cxx_flags", build.cxx_flags},
+                   {"compiler", build.compiler},
+                   {"bullet_version", build.bullet_version},
+                   {"seed", spec.seed},
+                   {"host", host},
+                   {"command", info.command},
+                   {"started", info.started},
+                   {"ended", info.ended},
+                   {"threads", info.threads},
+                   {"shard", std::to_string(info.shard.index) + "/" + std::to_string(info.shard.count)},
+                   {"episodes_in_campaign", episode_count(spec)},
+                   {"episodes_in_shard", info.report.total},
+                   {"episodes_done", info.report.done},
+                   {"episodes_run_now", info.report.ran},
+                   {"interrupted", info.interrupted}};
+  write_file_atomically(out / "manifest.json", j.dump(2) + "\n");
+}
+
+std::string results_markdown(const CampaignSpec& spec, const std::vector<EpisodeRecord>& records) {
+  return recovery_markdown(spec, recovery_table(spec, records));
+}
+
+void write_results(const fs::path& out, const CampaignSpec& spec, std::vector<EpisodeRecord> records) {
+  std::sort(records.begin(), records.end(), [](const EpisodeRecord& a, const EpisodeRecord& b) { return a.index < b.index; });
+  std::string csv = episodes_csv_header(spec);
+  for (const EpisodeRecord& r : records) csv += episodes_csv_row(spec, r);
+  write_file_atomically(out / "episodes.csv", csv);
+
+  const RecoveryTable table = recovery_table(spec, records);
+  write_file_atomically(out / "recovery.csv", recovery_csv(spec, table));
+  const nlohmann::json summary{{"episodes", records.size()},
+                               {"table", {{"x", spec.x.parameter}, {"y", spec.y.parameter}}},
+                               {"strategies", strategy_totals(spec, table)}};
+  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+
+  std::string report = "# Campaign report\n\n" + std::to_string(records.size()) + " episodes, seed " + std::to_string(spec.seed) +
+                       "; recovery rate [Wilson 95 % interval] (n) per bin of " + spec.y.parameter + " (rows) and " +
+                       spec.x.parameter + " (columns); `error` episodes are left out of n.\n\n" + recovery_markdown(spec, table);
+  report += "## Plots\n\n";
+  for (std::size_t s = 0; s < spec.strategies.size(); ++s) {
+    HeatMap m = heat_map(spec, table, "Recovery rate, " + control::strategy_name(spec.strategies[s]));
+    m.values = rates(table, s);
+    const std::string name = "recovery_" + file_name_of(spec.strategies[s]) + ".svg";
+    write_file_atomically(out / name, render_heatmap_svg(m));
+    report += "![" + name + "](" + name + ")\n";
+  }
+  for (std::size_t s = 1; s < spec.strategies.size(); ++s) {
+    HeatMap m = heat_map(spec, table, "Recovery rate, " + control::strategy_name(spec.strategies[s]) + " minus " +
+                                          control::strategy_name(spec.strategies[0]));
+    m.values = rates(table, s);
+    const auto base = rates(table, 0);
+    for (std::size_t i = 0; i < m.values.size(); ++i)
+      for (std::size_t j = 0; j < m.values[i].size(); ++j) m.values[i][j] -= base[i][j];
+    m.min = -1.0;
+    m.diverging = true;
+    const std::string name = "difference_" + file_name_of(spec.strategies[s]) + "_minus_" + file_name_of(spec.strategies[0]) + ".svg";
+    write_file_atomically(out / name, render_heatmap_svg(m));
+    report += "![" + name + "](" + name + ")\n";
+  }
+  write_file_atomically(out / "report.md", report);
+}
+
+}  // namespace dcmstress::campaign

@@ -1,0 +1,119 @@
+#include "dcmstress/campaign/campaign_plan.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include <urdf_model/model.h>
+
+#include "dcmstress/campaign/counter_random.hpp"
+#include "dcmstress/campaign/episode.hpp"
+#include "dcmstress/campaign/robot_assets.hpp"
+#include "dcmstress/input_error.hpp"
+
+namespace dcmstress::campaign {
+namespace {
+
+double draw(const ParameterSource& source, bool integer, CounterRandom& random) {
+  if (const auto* u = std::get_if<Uniform>(&source)) {
+    if (integer) return std::min(u->max, std::floor(random.uniform(u->min, u->max + 1.0)));
+    return random.uniform(u->min, u->max);
+  }
+  const Normal& n = std::get<Normal>(source);
+  for (;;) {
+    const double x = n.mean + n.sd * random.normal();
+    if (x >= n.min && x <= n.max) return x;
+  }
+}
+
+void apply(Perturbation& p, ParameterTarget target, double value) {
+  switch (target) {
+    case ParameterTarget::Step: p.at.step = static_cast<std::size_t>(value); break;
+    case ParameterTarget::Phase: p.at.support = value == 0.0 ? dcm::Support::Single : dcm::Support::Double; break;
+    case ParameterTarget::Offset: p.at.offset = value; break;
+    case ParameterTarget::Fraction: break;  // after the phase is known
+    case ParameterTarget::DirectionDeg: p.direction_deg = value; break;
+    case ParameterTarget::Impulse: p.impulse = value; break;
+    case ParameterTarget::Duration: p.duration = value; break;
+  }
+}
+
+}  // namespace
+
+std::string Parameter::format(double value) const {
+  if (!labels.empty()) return labels.at(static_cast<std::size_t>(value));
+  return round_trip_text(value);
+}
+
+std::string round_trip_text(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+std::size_t case_count(const CampaignSpec& spec) {
+  std::size_t n = spec.samples;
+  for (const Parameter& p : spec.parameters)
+    if (p.is_list()) n *= p.values().size();
+  return n;
+}
+
+std::size_t episode_count(const CampaignSpec& spec) { return case_count(spec) * spec.strategies.size(); }
+
+std::vector<double> case_values(const CampaignSpec& spec, std::size_t case_index) {
+  std::vector<double> values(spec.parameters.size());
+  std::size_t combination = case_index / spec.samples;
+  for (std::size_t k = spec.parameters.size(); k-- > 0;) {
+    const Parameter& p = spec.parameters[k];
+    if (!p.is_list()) continue;
+    values[k] = p.values()[combination % p.values().size()];
+    combination /= p.values().size();
+  }
+  CounterRandom random(spec.seed, case_index);
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+    const Parameter& p = spec.parameters[k];
+    if (!p.is_list()) values[k] = draw(p.source, p.target == ParameterTarget::Step, random);
+  }
+  return values;
+}
+
+EpisodeSpec episode_spec(const CampaignSpec& spec, std::size_t strategy, const std::vector<double>& values) {
+  EpisodeSpec episode = spec.base;
+  episode.strategy = spec.strategies.at(strategy);
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+    const Parameter& p = spec.parameters[k];
+    Perturbation& target = p.swing ? episode.swing_disturbance->force : episode.push->force;
+    apply(target, p.target, values[k]);
+  }
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+    const Parameter& p = spec.parameters[k];
+    if (p.target != ParameterTarget::Fraction) continue;
+    Perturbation& target = p.swing ? episode.swing_disturbance->force : episode.push->force;
+    target.at.offset = values[k] * (target.at.support == dcm::Support::Single ? episode.t_ss : episode.t_ds);
+  }
+  return episode;
+}
+
+CampaignSpec with_robot_defaults(CampaignSpec spec, const RobotAssets& robot) {
+  if (!spec.step_width_given) spec.base.gait.step_width = robot.config.stance.step_width;
+  return spec;
+}
+
+void validate_cases(const CampaignSpec& spec, const RobotAssets& robot, const std::string& file) {
+  if (spec.base.push && !robot.urdf->getLink(spec.base.push->link))
+    throw InputError(file + ": push.link: '" + spec.base.push->link + "' is not a link of " + spec.base.robot.string());
+  const std::size_t footsteps = episode_plan(robot, spec.base).size();
+  for (std::size_t c = 0; c < case_count(spec); ++c) {
+    const std::vector<double> values = case_values(spec, c);
+    try {
+      episode_timeline(episode_spec(spec, 0, values), footsteps);
+    } catch (const InputError& e) {
+      std::string where;
+      for (std::size_t k = 0; k < values.size(); ++k)
+        where += (k ? ", " : "") + spec.parameters[k].name + " = " + spec.parameters[k].format(values[k]);
+      throw InputError(file + ": case " + std::to_string(c) + " (" + where + "): " + e.what());
+    }
+  }
+}
+
+}  // namespace dcmstress::campaign

@@ -1,0 +1,250 @@
+#include "dcmstress/campaign/campaign_toml.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dcmstress/campaign/episode_toml.hpp"
+#include "dcmstress/input_error.hpp"
+#include "episode_toml_sections.hpp"
+#include "strict_toml_table.hpp"
+
+namespace dcmstress::campaign {
+namespace {
+
+/// The allowed values of a parameter.
+struct Range {
+  double lower, upper;
+  const char* unit;
+  bool open_lower = false;
+  bool integer = false;
+};
+
+constexpr Range kStep{0, 10000, "(step index)", false, true};
+constexpr Range kOffset{0.0, 10.0, "s"};
+constexpr Range kFraction{0.0, 0.999, "(fraction of the phase)"};
+constexpr Range kDirection{-360.0, 720.0, "deg"};
+constexpr Range kImpulse{0.0, 1e4, "N s", true};
+constexpr Range kDuration{0.0, 5.0, "s", true};
+constexpr std::size_t kMaxListSize = 100000;
+constexpr double kMaxEpisodes = 1e8;
+/// A truncated normal must keep at least this probability mass, so that redrawing ends quickly.
+constexpr double kMinNormalMass = 0.01;
+
+double standard_normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+
+void require_integers(StrictTomlTable& t, const std::string& key, const std::vector<double>& values) {
+  for (double v : values)
+    if (v != std::floor(v)) t.error(key, "expected whole numbers (a step index), got " + std::to_string(v));
+}
+
+std::vector<double> read_grid(StrictTomlTable& g, const std::string& key, const Range& r) {
+  const double start = g.number("start", r.lower, r.upper, r.unit, r.open_lower);
+  const double stop = g.number("stop", r.lower, r.upper, r.unit, r.open_lower);
+  const double step = g.number("step", 0.0, r.upper - r.lower, r.unit, true);
+  if (stop < start) g.error("stop", "must be >= start");
+  const double count = std::floor((stop - start) / step + 1e-9) + 1.0;
+  if (count > static_cast<double>(kMaxListSize)) g.error("step", "the grid has more than 100000 values");
+  std::vector<double> values;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) values.push_back(start + static_cast<double>(k) * step);
+  if (r.integer) require_integers(g, key, values);
+  return values;
+}
+
+ParameterSource read_distribution(StrictTomlTable& d, const Range& r) {
+  const std::string kind = d.string("distribution");
+  if (kind == "uniform") {
+    if (d.has("mean") || d.has("sd")) d.error(d.has("mean") ? "mean" : "sd", "not a key of a uniform distribution (allowed: min, max)");
+    Uniform u{d.number("min", r.lower, r.upper, r.unit, r.open_lower), d.number("max", r.lower, r.upper, r.unit, r.open_lower)};
+    if (u.max < u.min) d.error("max", "must be >= min");
+    if (r.integer && (u.min != std::floor(u.min) || u.max != std::floor(u.max))) d.error("min", "the bounds of a step index must be whole numbers");
+    return u;
+  }
+  if (kind == "normal") {
+    if (r.integer) d.error("distribution", "a step index takes a list, a grid or a uniform distribution (not normal)");
+    Normal n{d.number("mean", r.lower, r.upper, r.unit, r.open_lower), d.number("sd", 0.0, r.upper - r.lower, r.unit, true),
+             d.number("min", r.lower, r.upper, r.unit, r.open_lower), d.number("max", r.lower, r.upper, r.unit, r.open_lower)};
+    if (n.max <= n.min) d.error("max", "must be > min");
+    const double mass = standard_normal_cdf((n.max - n.mean) / n.sd) - standard_normal_cdf((n.min - n.mean) / n.sd);
+    if (mass < kMinNormalMass) d.error("min", "[min, max] holds less than 1 % of the normal's probability: move the bounds towards the mean");
+    return n;
+  }
+  d.error("distribution", "'" + kind + "' is not a distribution (allowed: uniform, normal)");
+}
+
+/// A fixed number, a list, a grid {start, stop, step} or a distribution {distribution = "uniform"|"normal", ...}.
+ParameterSource read_source(StrictTomlTable& t, const std::string& key, const Range& r) {
+  switch (t.type(key)) {
+    case toml::node_type::array: {
+      std::vector<double> values = t.numbers(key, 1, r.lower, r.upper, r.unit, r.open_lower);
+      if (values.size() > kMaxListSize) t.error(key, "more than 100000 values");
+      if (r.integer) require_integers(t, key, values);
+      return values;
+    }
+    case toml::node_type::table: {
+      StrictTomlTable sub = t.table(key, {"start", "stop", "step", "distribution", "min", "max", "mean", "sd"});
+      if (sub.has("distribution")) {
+        for (const char* k : {"start", "stop", "step"})
+          if (sub.has(k)) sub.error(k, "a table is either a grid {start, stop, step} or a distribution, not both");
+        return read_distribution(sub, r);
+      }
+      for (const char* k : {"min", "max", "mean", "sd"})
+        if (sub.has(k)) sub.error(k, "only in a distribution (add distribution = \"uniform\" or \"normal\")");
+      return read_grid(sub, key, r);
+    }
+    default: {
+      const double v = t.number(key, r.lower, r.upper, r.unit, r.open_lower);
+      if (r.integer) require_integers(t, key, {v});
+      return std::vector<double>{v};
+    }
+  }
+}
+
+Parameter make_parameter(std::string prefix, const char* key, ParameterTarget target, bool swing, ParameterSource source) {
+  Parameter p;
+  p.name = prefix + "." + key;
+  p.target = target;
+  p.swing = swing;
+  p.source = std::move(source);
+  return p;
+}
+
+/// The parameters of [push] or [swing_disturbance], in column order.
+void read_perturbation(StrictTomlTable& t, bool swing, std::vector<Parameter>& out) {
+  const std::string prefix = swing ? "swing" : "push";
+  out.push_back(make_parameter(prefix, "step", ParameterTarget::Step, swing, read_source(t, "step", kStep)));
+  if (!swing) {
+    std::vector<double> phases{0.0};
+    if (t.has("phase")) {
+      const std::vector<std::string> names =
+          t.type("phase") == toml::node_type::array ? t.strings("phase", 1) : std::vector<std::string>{t.string("phase")};
+      phases.clear();
+      for (const std::string& name : names) phases.push_back(parse_support(name, t.where("phase")) == dcm::Support::Single ? 0.0 : 1.0);
+    }
+    Parameter phase = make_parameter(prefix, "phase", ParameterTarget::Phase, swing, phases);
+    phase.labels = {"SS", "DS"};  // indexed by the value
+    out.push_back(std::move(phase));
+  }
+  if (t.has("offset") && t.has("fraction")) t.error("fraction", "give one of offset [s] and fraction [of the phase]");
+  if (t.has("fraction")) {
+    out.push_back(make_parameter(prefix, "fraction", ParameterTarget::Fraction, swing, read_source(t, "fraction", kFraction)));
+  } else {
+    out.push_back(make_parameter(prefix, "offset", ParameterTarget::Offset, swing,
+                                 t.has("offset") ? read_source(t, "offset", kOffset) : ParameterSource{std::vector<double>{0.05}}));
+  }
+  out.push_back(make_parameter(prefix, "direction_deg", ParameterTarget::DirectionDeg, swing, read_source(t, "direction_deg", kDirection)));
+  out.push_back(make_parameter(prefix, "impulse", ParameterTarget::Impulse, swing, read_source(t, "impulse", kImpulse)));
+  out.push_back(make_parameter(prefix, "duration", ParameterTarget::Duration, swing,
+                               t.has("duration") ? read_source(t, "duration", kDuration) : ParameterSource{std::vector<double>{0.1}}));
+}
+
+/// The lowest and highest value a parameter can take.
+std::pair<double, double> span(const Parameter& p) {
+  if (p.is_list()) return {*std::min_element(p.values().begin(), p.values().end()), *std::max_element(p.values().begin(), p.values().end())};
+  if (const auto* u = std::get_if<Uniform>(&p.source)) return {u->min, u->max};
+  const Normal& n = std::get<Normal>(p.source);
+  return {n.min, n.max};
+}
+
+TableAxis read_axis(StrictTomlTable& t, const char* key, const char* edges_key, const std::string& fallback,
+                    const std::vector<Parameter>& parameters) {
+  TableAxis axis;
+  axis.parameter = t.has(key) ? t.string(key) : fallback;
+  if (axis.parameter.empty()) return axis;
+  const auto p = std::find_if(parameters.begin(), parameters.end(), [&](const Parameter& q) { return q.name == axis.parameter; });
+  if (p == parameters.end()) {
+    std::string names;
+    for (const Parameter& q : parameters) names += (names.empty() ? "" : ", ") + q.name;
+    t.error(key, "'" + axis.parameter + "' is not a parameter of this campaign (allowed: " + names + ")");
+  }
+  if (t.has(edges_key)) {
+    axis.edges = t.numbers(edges_key, 2, -1e6, 1e6, "");
+    if (!std::is_sorted(axis.edges.begin(), axis.edges.end()) ||
+        std::adjacent_find(axis.edges.begin(), axis.edges.end()) != axis.edges.end())
+      t.error(edges_key, "bin edges must be strictly ascending");
+    const auto [lo, hi] = span(*p);
+    if (lo < axis.edges.front() || hi > axis.edges.back())
+      t.error(edges_key, "the edges must cover every value of " + axis.parameter + " (from " + p->format(lo) + " to " + p->format(hi) + ")");
+  } else if (!p->is_list()) {
+    t.error(key, axis.parameter + " is a distribution: give " + edges_key + " (bin edges)");
+  }
+  return axis;
+}
+
+}  // namespace
+
+CampaignSpec parse_campaign_spec(const std::string& toml_text, const std::filesystem::path& file) {
+  const toml::table document = parse_toml(toml_text, file);
+  StrictTomlTable root(document, file, "",
+                       {"robot", "strategies", "seed", "samples", "stand_time", "gait", "push", "swing_disturbance",
+                        "termination", "table"});
+  CampaignSpec spec;
+  EpisodeSpec& base = spec.base;
+  if (root.has("robot")) base.robot = root.string("robot");
+  for (const std::string& name : root.strings("strategies", 1)) {
+    const auto strategy = control::strategy_from_name(name);
+    if (!strategy)
+      root.error("strategies", "'" + name + "' is not a strategy (allowed: ankle, ankle+stepping, ankle+stepping-ss, each optionally with /no-stumble)");
+    for (const control::Strategy& s : spec.strategies)
+      if (control::strategy_name(s) == name) root.error("strategies", "'" + name + "' is listed twice");
+    spec.strategies.push_back(*strategy);
+  }
+  const double seed = root.number("seed", 0, 9007199254740991.0, "(integer)");
+  if (seed != std::floor(seed)) root.error("seed", "must be a whole number");
+  spec.seed = static_cast<std::uint64_t>(seed);
+  if (root.has("samples")) {
+    const double samples = root.number("samples", 1, 1e6, "(draws)");
+    if (samples != std::floor(samples)) root.error("samples", "must be a whole number");
+    spec.samples = static_cast<std::size_t>(samples);
+  }
+  if (root.has("stand_time")) base.stand_time = root.number("stand_time", 0.0, 60.0, "s");
+  if (root.has("gait")) {
+    StrictTomlTable gait = root.table("gait", kGaitKeys);
+    spec.step_width_given = gait.has("step_width");
+    read_gait(gait, base);
+  }
+  if (!root.has("push") && !root.has("swing_disturbance")) root.error("push", "missing: a campaign needs a [push] or a [swing_disturbance] table");
+  if (root.has("push")) {
+    StrictTomlTable t = root.table("push", {"link", "point", "step", "phase", "offset", "fraction", "direction_deg", "impulse", "duration"});
+    base.push = Push{};
+    if (t.has("link")) base.push->link = t.string("link");
+    if (t.has("point")) base.push->force.point = t.vector<3>("point", -2.0, 2.0, "m");
+    read_perturbation(t, false, spec.parameters);
+  }
+  if (root.has("swing_disturbance")) {
+    StrictTomlTable t = root.table("swing_disturbance", {"point", "step", "offset", "fraction", "direction_deg", "impulse", "duration"});
+    base.swing_disturbance = SwingDisturbance{};
+    if (t.has("point")) {
+      base.swing_disturbance->at_sole = false;
+      base.swing_disturbance->force.point = t.vector<3>("point", -2.0, 2.0, "m");
+    }
+    read_perturbation(t, true, spec.parameters);
+  }
+  if (root.has("termination")) read_termination(root.table("termination", kTerminationKeys), base.termination);
+
+  const std::string prefix = base.push ? "push" : "swing";
+  if (root.has("table")) {
+    StrictTomlTable table = root.table("table", {"x", "y", "x_edges", "y_edges"});
+    spec.x = read_axis(table, "x", "x_edges", prefix + ".direction_deg", spec.parameters);
+    spec.y = read_axis(table, "y", "y_edges", prefix + ".impulse", spec.parameters);
+  } else {
+    spec.x.parameter = prefix + ".direction_deg";
+    spec.y.parameter = prefix + ".impulse";
+    for (const TableAxis* axis : {&spec.x, &spec.y}) {
+      const auto p = std::find_if(spec.parameters.begin(), spec.parameters.end(),
+                                  [&](const Parameter& q) { return q.name == axis->parameter; });
+      if (!p->is_list()) root.error("table", "missing: " + axis->parameter + " is a distribution, so [table] needs its bin edges");
+    }
+  }
+
+  double episodes = static_cast<double>(spec.samples * spec.strategies.size());
+  for (const Parameter& p : spec.parameters)
+    if (p.is_list()) episodes *= static_cast<double>(p.values().size());
+  if (episodes > kMaxEpisodes) root.error("samples", "the campaign has more than 1e8 episodes");
+  return spec;
+}
+
+CampaignSpec load_campaign_spec(const std::filesystem::path& file) {
+  return parse_campaign_spec(read_text_file(file), file);
+}
+
+}  // namespace dcmstress::campaign

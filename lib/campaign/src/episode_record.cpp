@@ -1,0 +1,151 @@
+#include "dcmstress/campaign/episode_record.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include "dcmstress/campaign/campaign_plan.hpp"
+#include "dcmstress/control/strategy.hpp"
+#include "dcmstress/input_error.hpp"
+
+namespace dcmstress::campaign {
+namespace {
+
+constexpr std::string_view kMetricColumns =
+    "outcome,reason,fall_time,end_time,steps_completed,max_dcm_error,rms_dcm_error,max_step_adjustment,"
+    "max_touchdown_error";
+
+std::string clean_reason(std::string reason) {
+  std::replace_if(reason.begin(), reason.end(), [](char c) { return c == ',' || c == '"' || c == '\n' || c == '\r'; }, ' ');
+  return reason;
+}
+
+std::vector<std::string_view> split(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma - start));
+    if (comma == std::string_view::npos) return fields;
+    start = comma + 1;
+  }
+}
+
+template <typename T>
+T parse_number(std::string_view text, const std::string& where, std::string_view column) {
+  T value{};
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty())
+    throw InputError(where + ": column " + std::string(column) + ": '" + std::string(text) + "' is not a number");
+  return value;
+}
+
+/// A finite value, else 0 with the record turned into an error.
+double finite_or_flag(double value, EpisodeRecord& record, const char* what) {
+  if (std::isfinite(value)) return value;
+  record.outcome = Outcome::Error;
+  record.reason = std::string("non-finite ") + what;
+  return 0.0;
+}
+
+}  // namespace
+
+EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<double> values, const EpisodeResult& result) {
+  EpisodeRecord r;
+  r.index = index;
+  r.strategy = strategy;
+  r.values = std::move(values);
+  r.outcome = result.outcome;
+  r.reason = clean_reason(result.reason);
+  if (result.fall_time) r.fall_time = finite_or_flag(*result.fall_time, r, "fall_time");
+  r.end_time = finite_or_flag(result.end_time, r, "end_time");
+  r.steps_completed = result.steps_completed;
+  r.max_dcm_error = finite_or_flag(result.max_dcm_error, r, "max_dcm_error");
+  r.rms_dcm_error = finite_or_flag(result.rms_dcm_error, r, "rms_dcm_error");
+  r.max_step_adjustment = finite_or_flag(result.max_step_adjustment, r, "max_step_adjustment");
+  double touchdown = 0.0;
+  for (const TouchdownRecord& t : result.touchdowns) touchdown = std::max(touchdown, t.error());
+  r.max_touchdown_error = finite_or_flag(touchdown, r, "touchdown error");
+  return r;
+}
+
+EpisodeRecord error_record(std::size_t index, std::size_t strategy, std::vector<double> values, const std::string& message) {
+  EpisodeRecord r;
+  r.index = index;
+  r.strategy = strategy;
+  r.values = std::move(values);
+  r.outcome = Outcome::Error;
+  r.reason = clean_reason(message);
+  return r;
+}
+
+std::string episodes_csv_header(const CampaignSpec& spec) {
+  std::string header = "index,strategy";
+  for (const Parameter& p : spec.parameters) {
+    header += ',';
+    header += p.name;
+  }
+  header += ',';
+  header += kMetricColumns;
+  header += '\n';
+  return header;
+}
+
+std::string episodes_csv_row(const CampaignSpec& spec, const EpisodeRecord& r) {
+  std::string row = std::to_string(r.index);
+  const auto field = [&row](std::string_view text) {
+    row += ',';
+    row += text;
+  };
+  field(control::strategy_name(spec.strategies.at(r.strategy)));
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k) field(spec.parameters[k].format(r.values.at(k)));
+  field(to_string(r.outcome));
+  field(r.reason);
+  field(r.fall_time ? round_trip_text(*r.fall_time) : std::string());
+  field(round_trip_text(r.end_time));
+  field(std::to_string(r.steps_completed));
+  for (double m : {r.max_dcm_error, r.rms_dcm_error, r.max_step_adjustment, r.max_touchdown_error}) field(round_trip_text(m));
+  row += '\n';
+  return row;
+}
+
+EpisodeRecord parse_episodes_csv_row(const CampaignSpec& spec, std::string_view line, const std::string& where) {
+  const std::vector<std::string_view> f = split(line);
+  const std::size_t n_params = spec.parameters.size();
+  if (f.size() != 2 + n_params + 9)
+    throw InputError(where + ": expected " + std::to_string(11 + n_params) + " columns, got " + std::to_string(f.size()));
+  EpisodeRecord r;
+  r.index = parse_number<std::size_t>(f[0], where, "index");
+  const auto strategy = std::find_if(spec.strategies.begin(), spec.strategies.end(),
+                                     [&](const control::Strategy& s) { return control::strategy_name(s) == f[1]; });
+  if (strategy == spec.strategies.end()) throw InputError(where + ": strategy '" + std::string(f[1]) + "' is not in the campaign");
+  r.strategy = static_cast<std::size_t>(strategy - spec.strategies.begin());
+  for (std::size_t k = 0; k < n_params; ++k) {
+    const Parameter& p = spec.parameters[k];
+    const std::string_view text = f[2 + k];
+    if (p.labels.empty()) {
+      r.values.push_back(parse_number<double>(text, where, p.name));
+    } else {
+      const auto label = std::find(p.labels.begin(), p.labels.end(), text);
+      if (label == p.labels.end()) throw InputError(where + ": column " + p.name + ": '" + std::string(text) + "' is not a label");
+      r.values.push_back(static_cast<double>(label - p.labels.begin()));
+    }
+  }
+  const std::size_t m = 2 + n_params;
+  const std::string_view outcome = f[m];
+  if (outcome == "recovered") r.outcome = Outcome::Recovered;
+  else if (outcome == "fell") r.outcome = Outcome::Fell;
+  else if (outcome == "error") r.outcome = Outcome::Error;
+  else throw InputError(where + ": outcome '" + std::string(outcome) + "' (allowed: recovered, fell, error)");
+  r.reason = std::string(f[m + 1]);
+  if (!f[m + 2].empty()) r.fall_time = parse_number<double>(f[m + 2], where, "fall_time");
+  r.end_time = parse_number<double>(f[m + 3], where, "end_time");
+  r.steps_completed = parse_number<int>(f[m + 4], where, "steps_completed");
+  r.max_dcm_error = parse_number<double>(f[m + 5], where, "max_dcm_error");
+  r.rms_dcm_error = parse_number<double>(f[m + 6], where, "rms_dcm_error");
+  r.max_step_adjustment = parse_number<double>(f[m + 7], where, "max_step_adjustment");
+  r.max_touchdown_error = parse_number<double>(f[m + 8], where, "max_touchdown_error");
+  return r;
+}
+
+}  // namespace dcmstress::campaign

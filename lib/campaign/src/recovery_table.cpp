@@ -1,0 +1,145 @@
+#include "dcmstress/campaign/recovery_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <set>
+
+#include "dcmstress/campaign/campaign_plan.hpp"
+#include "dcmstress/control/strategy.hpp"
+
+namespace dcmstress::campaign {
+namespace {
+
+std::vector<Bin> bins_of(const CampaignSpec& spec, const TableAxis& axis) {
+  if (axis.parameter.empty()) {
+    const double inf = std::numeric_limits<double>::infinity();
+    return {Bin{-inf, inf}};
+  }
+  std::vector<Bin> bins;
+  if (!axis.edges.empty()) {
+    for (std::size_t j = 0; j + 1 < axis.edges.size(); ++j) bins.push_back({axis.edges[j], axis.edges[j + 1]});
+    return bins;
+  }
+  const auto p = std::find_if(spec.parameters.begin(), spec.parameters.end(),
+                              [&](const Parameter& q) { return q.name == axis.parameter; });
+  for (double v : std::set<double>(p->values().begin(), p->values().end())) bins.push_back({v, v});
+  return bins;
+}
+
+std::size_t column_of(const CampaignSpec& spec, const TableAxis& axis) {
+  const auto p = std::find_if(spec.parameters.begin(), spec.parameters.end(),
+                              [&](const Parameter& q) { return q.name == axis.parameter; });
+  return static_cast<std::size_t>(p - spec.parameters.begin());
+}
+
+/// The bin of a value, or bins.size() if none holds it.
+std::size_t bin_of(const std::vector<Bin>& bins, double value) {
+  for (std::size_t j = 0; j < bins.size(); ++j)
+    if (bins[j].contains(value, j + 1 == bins.size())) return j;
+  return bins.size();
+}
+
+std::string fixed(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+  return buffer;
+}
+
+std::string bin_text(const Bin& bin, bool last) {
+  if (std::isinf(bin.low)) return "all";
+  if (bin.low == bin.high) return round_trip_text(bin.low);
+  return "[" + round_trip_text(bin.low) + ", " + round_trip_text(bin.high) + (last ? "]" : ")");
+}
+
+}  // namespace
+
+std::pair<double, double> wilson_interval(std::size_t successes, std::size_t n, double z) {
+  if (n == 0) return {0.0, 1.0};
+  const double nn = static_cast<double>(n);
+  const double p = static_cast<double>(successes) / nn;
+  const double z2 = z * z;
+  const double denominator = 1.0 + z2 / nn;
+  const double centre = (p + z2 / (2.0 * nn)) / denominator;
+  const double half = z * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn)) / denominator;
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+RecoveryTable recovery_table(const CampaignSpec& spec, const std::vector<EpisodeRecord>& records) {
+  RecoveryTable table;
+  table.x_bins = bins_of(spec, spec.x);
+  table.y_bins = bins_of(spec, spec.y);
+  table.cells.assign(spec.strategies.size(),
+                     std::vector<std::vector<RecoveryCell>>(table.x_bins.size(), std::vector<RecoveryCell>(table.y_bins.size())));
+  table.totals.assign(spec.strategies.size(), RecoveryCell{});
+  const auto bin = [&](const TableAxis& axis, const std::vector<Bin>& bins, const EpisodeRecord& r) {
+    return axis.parameter.empty() ? std::size_t{0} : bin_of(bins, r.values.at(column_of(spec, axis)));
+  };
+  for (const EpisodeRecord& r : records) {
+    const std::size_t i = bin(spec.x, table.x_bins, r), j = bin(spec.y, table.y_bins, r);
+    for (RecoveryCell* cell : {&table.totals[r.strategy], i < table.x_bins.size() && j < table.y_bins.size()
+                                                              ? &table.cells[r.strategy][i][j]
+                                                              : nullptr}) {
+      if (!cell) continue;
+      if (r.outcome == Outcome::Error) {
+        ++cell->errors;
+        continue;
+      }
+      ++cell->n;
+      if (r.outcome == Outcome::Recovered) ++cell->recovered;
+    }
+  }
+  return table;
+}
+
+std::string recovery_csv(const CampaignSpec& spec, const RecoveryTable& table) {
+  const std::string x = spec.x.parameter.empty() ? "x" : spec.x.parameter;
+  const std::string y = spec.y.parameter.empty() ? "y" : spec.y.parameter;
+  std::string csv = "strategy," + x + "_low," + x + "_high," + y + "_low," + y + "_high,n,recovered,fell,error,rate,ci_low,ci_high\n";
+  const auto edge = [](double v) { return std::isinf(v) ? std::string() : round_trip_text(v); };
+  for (std::size_t s = 0; s < spec.strategies.size(); ++s) {
+    for (std::size_t i = 0; i < table.x_bins.size(); ++i) {
+      for (std::size_t j = 0; j < table.y_bins.size(); ++j) {
+        const RecoveryCell& c = table.cells[s][i][j];
+        const auto [lo, hi] = wilson_interval(c.recovered, c.n);
+        csv += control::strategy_name(spec.strategies[s]) + "," + edge(table.x_bins[i].low) + "," + edge(table.x_bins[i].high) +
+               "," + edge(table.y_bins[j].low) + "," + edge(table.y_bins[j].high) + "," + std::to_string(c.n) + "," +
+               std::to_string(c.recovered) + "," + std::to_string(c.n - c.recovered) + "," + std::to_string(c.errors) + "," +
+               (c.n ? fixed(c.rate(), 4) + "," + fixed(lo, 4) + "," + fixed(hi, 4) : std::string(",,")) + "\n";
+      }
+    }
+  }
+  return csv;
+}
+
+std::string recovery_markdown(const CampaignSpec& spec, const RecoveryTable& table) {
+  const std::string x = spec.x.parameter.empty() ? "all" : spec.x.parameter;
+  const std::string y = spec.y.parameter.empty() ? "all" : spec.y.parameter;
+  std::string md;
+  for (std::size_t s = 0; s < spec.strategies.size(); ++s) {
+    const RecoveryCell& t = table.totals[s];
+    const auto [tlo, thi] = wilson_interval(t.recovered, t.n);
+    md += "### " + control::strategy_name(spec.strategies[s]) + ": recovered " + std::to_string(t.recovered) + " of " +
+          std::to_string(t.n) + " (" + fixed(100.0 * t.rate(), 1) + " %, 95 % interval " + fixed(100.0 * tlo, 1) + " to " +
+          fixed(100.0 * thi, 1) + " %)" + (t.errors ? ", " + std::to_string(t.errors) + " errors" : std::string()) + "\n\n";
+    md += "| " + y + " \\ " + x + " |";
+    for (std::size_t i = 0; i < table.x_bins.size(); ++i) md += " " + bin_text(table.x_bins[i], i + 1 == table.x_bins.size()) + " |";
+    md += "\n|---|";
+    for (std::size_t i = 0; i < table.x_bins.size(); ++i) md += "---|";
+    md += "\n";
+    for (std::size_t j = 0; j < table.y_bins.size(); ++j) {
+      md += "| " + bin_text(table.y_bins[j], j + 1 == table.y_bins.size()) + " |";
+      for (std::size_t i = 0; i < table.x_bins.size(); ++i) {
+        const RecoveryCell& c = table.cells[s][i][j];
+        const auto [lo, hi] = wilson_interval(c.recovered, c.n);
+        md += c.n ? " " + fixed(c.rate(), 2) + " [" + fixed(lo, 2) + ", " + fixed(hi, 2) + "] (" + std::to_string(c.n) + ") |" : " - |";
+      }
+      md += "\n";
+    }
+    md += "\n";
+  }
+  return md;
+}
+
+}  // namespace dcmstress::campaign
