@@ -45,8 +45,8 @@ campaign::Shard shard_of(const RunCommandOptions& o) {
     if (!v) throw InputError("--shard-from-env: the environment variable " + name + " is not set");
     return std::string(v);
   };
-  return campaign::parse_shard(value(vars.substr(0, slash)) + "/" + value(vars.substr(slash + 1)),
-                               "--shard-from-env " + vars);
+  const std::string k = value(vars.substr(0, slash));
+  return campaign::parse_shard(k + "/" + value(vars.substr(slash + 1)), "--shard-from-env " + vars);
 }
 
 void run(const RunCommandOptions& o) {

@@ -6,3 +6,8 @@ dcmstress_test(test_campaign_episode_push SOURCES test_episode_push.cpp LIBS dcm
 foreach(unit counter_random campaign_toml campaign_plan recovery_table)
   dcmstress_test(test_campaign_${unit} SOURCES test_${unit}.cpp LIBS dcmstress::campaign LABELS unit)
 endforeach()
+# Runs the built CLI on small real campaigns.
+dcmstress_test(test_campaign_cli_run SOURCES test_cli_run.cpp LABELS campaign)
+target_include_directories(test_campaign_cli_run PRIVATE ${PROJECT_SOURCE_DIR}/tests/apps)
+target_compile_definitions(test_campaign_cli_run PRIVATE DCMSTRESS_EXE="$<TARGET_FILE:dcmstress>")
+add_dependencies(test_campaign_cli_run dcmstress)

@@ -124,7 +124,11 @@ std::string recovery_markdown(const CampaignSpec& spec, const RecoveryTable& tab
           std::to_string(t.n) + " (" + fixed(100.0 * t.rate(), 1) + " %, 95 % interval " + fixed(100.0 * tlo, 1) + " to " +
           fixed(100.0 * thi, 1) + " %)" + (t.errors ? ", " + std::to_string(t.errors) + " errors" : std::string()) + "\n\n";
     md += "| " + y + " \\ " + x + " |";
-    for (std::size_t i = 0; i < table.x_bins.size(); ++i) md += " " + bin_text(table.x_bins[i], i + 1 == table.x_bins.size()) + " |";
+    for (std::size_t i = 0; i < table.x_bins.size(); ++i) {
+      md += ' ';
+      md += bin_text(table.x_bins[i], i + 1 == table.x_bins.size());
+      md += " |";
+    }
     md += "\n|---|";
     for (std::size_t i = 0; i < table.x_bins.size(); ++i) md += "---|";
     md += "\n";
@@ -133,7 +137,12 @@ std::string recovery_markdown(const CampaignSpec& spec, const RecoveryTable& tab
       for (std::size_t i = 0; i < table.x_bins.size(); ++i) {
         const RecoveryCell& c = table.cells[s][i][j];
         const auto [lo, hi] = wilson_interval(c.recovered, c.n);
-        md += c.n ? " " + fixed(c.rate(), 2) + " [" + fixed(lo, 2) + ", " + fixed(hi, 2) + "] (" + std::to_string(c.n) + ") |" : " - |";
+        if (c.n == 0) {
+          md += " - |";
+          continue;
+        }
+        md += ' ';
+        md += fixed(c.rate(), 2) + " [" + fixed(lo, 2) + ", " + fixed(hi, 2) + "] (" + std::to_string(c.n) + ") |";
       }
       md += "\n";
     }

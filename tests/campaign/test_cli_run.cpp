@@ -1,0 +1,202 @@
+// `dcmstress run` and `merge` on small real campaigns (3-step walks): the
+// result files do not depend on threads, shards, kills or Ctrl-C; an
+// injected failure is recorded as error; output folders are protected; bad
+// input exits with status 2 before anything is written.
+
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "run_cli.hpp"
+
+using Catch::Matchers::Contains;
+using dcmstress::test::run_cli;
+using dcmstress::test::scratch_dir;
+using dcmstress::test::write_file;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCampaign =
+    "strategies = [\"ankle\", \"ankle+stepping\"]\nseed = 11\n[gait]\nsteps = 3\n[push]\nstep = 1\n"
+    "offset = { distribution = \"uniform\", min = 0.0, max = 0.2 }\ndirection_deg = [90, 180]\nimpulse = [10, 26]\n"
+    "[termination]\nsettle_time = 0.3\n";
+
+/// The same walk with 18 episodes, long enough to be stopped in the middle.
+const std::string kLonger =
+    "strategies = [\"ankle\", \"ankle+stepping\"]\nseed = 5\n[gait]\nsteps = 3\n[push]\nstep = 1\n"
+    "offset = { distribution = \"uniform\", min = 0.0, max = 0.2 }\ndirection_deg = [90, 180, 270]\nimpulse = [10, 18, 26]\n"
+    "[termination]\nsettle_time = 0.3\n";
+
+const char* const kResultFiles[] = {"episodes.csv", "recovery.csv", "summary.json", "report.md",
+                                    "recovery_ankle.svg", "difference_ankle+stepping_minus_ankle.svg"};
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// The path single-quoted for the shell.
+std::string q(const fs::path& p) {
+  std::string quoted(1, '\'');
+  quoted += p.string();
+  quoted += '\'';
+  return quoted;
+}
+
+/// Runs the campaign file into out; requires success.
+void run_ok(const std::string& file, const fs::path& out, const std::string& flags) {
+  const auto r = run_cli("run " + q(file) + " --out " + q(out) + " -q " + flags);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+}
+
+void require_same_results(const fs::path& a, const fs::path& b) {
+  for (const char* name : kResultFiles) {
+    INFO(name);
+    REQUIRE(fs::exists(a / name));
+    CHECK(read(a / name) == read(b / name));
+  }
+}
+
+std::size_t lines(const fs::path& file) {
+  const std::string text = read(file);
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+/// Starts a run in the background, waits until the journal holds `rows`
+/// episodes (or the run ended), then sends `signal`; the run's exit status.
+int interrupt_run(const std::string& file, const fs::path& out, std::size_t rows, const char* signal) {
+  const fs::path journal = out / "journal.csv";
+  const std::string script = write_file("interrupt.sh",
+      q(DCMSTRESS_EXE) + " run " + q(file) + " --out " + q(out) + " -q -j 1 >/dev/null 2>&1 &\n"
+      "pid=$!\n"
+      "while kill -0 $pid 2>/dev/null && [ \"$(cat " + q(journal) + " 2>/dev/null | wc -l)\" -lt " + std::to_string(rows + 1) + " ]; do\n"
+      "  sleep 0.02\n"
+      "done\n"
+      "kill -" + signal + " $pid\n"
+      "{ wait $pid; } 2>/dev/null\n");
+  const int raw = std::system(("bash " + q(script)).c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("-j 1, -j 2 and two merged shards give byte-identical results", "[cli][campaign]") {
+  const std::string file = write_file("small.toml", kCampaign);
+  const fs::path one = scratch_dir() / "j1", two = scratch_dir() / "j2";
+  run_ok(file, one, "-j 1");
+  run_ok(file, two, "-j 2");
+  require_same_results(one, two);
+  CHECK(lines(one / "episodes.csv") == 9);
+  CHECK_THAT(read(one / "episodes.csv"), Contains("\n7,ankle+stepping,1,SS,"));
+
+  const fs::path s0 = scratch_dir() / "shard0", s1 = scratch_dir() / "shard1", merged = scratch_dir() / "merged";
+  run_ok(file, s0, "-j 1 --shard 0/2");
+  const auto env = run_cli("run " + q(file) + " --out " + q(s1) + " -q -j 1 --shard-from-env K/N");
+  CHECK(env.status == 2);
+  CHECK_THAT(env.err, Contains("the environment variable K is not set"));
+  const auto shard1 = run_cli("run " + q(file) + " --out " + q(s1) + " -q -j 1 --shard 1/2");
+  REQUIRE(shard1.status == 0);
+  CHECK(lines(s1 / "episodes.csv") == 5);
+  const auto incomplete = run_cli("merge " + q(s0) + " --out " + q(merged));
+  CHECK(incomplete.status == 2);
+  CHECK_THAT(incomplete.err, Contains("hold 4 of the 8 episodes"));
+  const auto m = run_cli("merge " + q(s0) + " " + q(s1) + " --out " + q(merged));
+  INFO(m.err);
+  REQUIRE(m.status == 0);
+  CHECK_THAT(m.out, Contains("### ankle+stepping"));
+  require_same_results(one, merged);
+}
+
+TEST_CASE("an injected failure is recorded as error and the others complete", "[cli][campaign]") {
+  const std::string file = write_file("small.toml", kCampaign);
+  const fs::path clean = scratch_dir() / "clean", failed = scratch_dir() / "failed";
+  run_ok(file, clean, "-j 2");
+  run_ok(file, failed, "-j 2 --inject-failure 3");
+  std::istringstream a(read(clean / "episodes.csv")), b(read(failed / "episodes.csv"));
+  std::string la, lb;
+  int row = -1;
+  while (std::getline(a, la) && std::getline(b, lb)) {
+    if (row++ == 3) {
+      CHECK_THAT(lb, Contains(",error,injected failure (test hook),"));
+    } else {
+      CHECK(la == lb);
+    }
+  }
+  CHECK(row == 8);
+  CHECK_THAT(read(failed / "summary.json"), Contains("\"errors\": 1"));
+}
+
+TEST_CASE("kill -9 or Ctrl-C in the middle, then --resume, equals an uninterrupted run", "[cli][campaign]") {
+  const std::string file = write_file("longer.toml", kLonger);
+  const fs::path whole = scratch_dir() / "whole", killed = scratch_dir() / "killed", stopped = scratch_dir() / "stopped";
+  run_ok(file, whole, "-j 2");
+
+  interrupt_run(file, killed, 4, "9");
+  REQUIRE_FALSE(fs::exists(killed / "episodes.csv"));
+  REQUIRE(lines(killed / "journal.csv") < 19);
+  std::ofstream(killed / "journal.csv", std::ios::app) << "12,ankle,1,SS,0.1";  // a torn last row
+  const auto refused = run_cli("run " + q(file) + " --out " + q(killed) + " -q");
+  CHECK(refused.status == 2);
+  CHECK_THAT(refused.err, Contains("holds results of this campaign (--resume to continue them"));
+  run_ok(file, killed, "-j 2 --resume");
+  require_same_results(whole, killed);
+
+  CHECK(interrupt_run(file, stopped, 3, "INT") == 130);
+  REQUIRE_FALSE(fs::exists(stopped / "episodes.csv"));
+  const std::size_t kept = lines(stopped / "journal.csv") - 1;
+  CHECK(kept >= 3);
+  CHECK(kept < 18);
+  const auto resumed = run_cli("run " + q(file) + " --out " + q(stopped) + " -j 1 --resume");
+  INFO(resumed.err);
+  REQUIRE(resumed.status == 0);
+  CHECK_THAT(resumed.out, Contains("(18 episodes, " + std::to_string(18 - kept) + " run now)"));
+  require_same_results(whole, stopped);
+}
+
+TEST_CASE("a folder holding another campaign is refused unless --force", "[cli][campaign]") {
+  const std::string file = write_file("small.toml", kCampaign);
+  const std::string other = write_file("other.toml", kCampaign + "[table]\ny_edges = [0, 20, 30]\n");
+  const fs::path out = scratch_dir() / "mine";
+  run_ok(file, out, "-j 2");
+  for (const char* flags : {"", "--resume"}) {
+    const auto r = run_cli("run " + q(other) + " --out " + q(out) + " -q " + flags);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Contains("holds the results of another campaign"));
+  }
+  CHECK(read(out / "campaign.toml") == kCampaign);
+  run_ok(other, out, "-j 2 --force");
+  CHECK_THAT(read(out / "recovery.csv"), Contains("ankle,90,90,20,30,"));
+}
+
+TEST_CASE("bad input exits with status 2 and writes nothing", "[cli][campaign]") {
+  const auto rejects = [](const std::string& text, const std::string& flags, const std::string& message) {
+    const std::string file = write_file("bad.toml", text);
+    const fs::path out = scratch_dir() / "bad-out";
+    const auto r = run_cli("run " + q(file) + " --out " + q(out) + " -q " + flags);
+    INFO(text << flags);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Contains(message));
+    CHECK_FALSE(fs::exists(out));
+  };
+  rejects(kCampaign + "[tabel]\n", "", "bad.toml:12: tabel: unknown key (did you mean 'table'?");
+  rejects("strategies = \"ankle\"\nseed = 1\n" + kCampaign.substr(kCampaign.find("[gait]")), "",
+          "bad.toml:1: strategies: expected an array of at least 1 strings");
+  rejects(kCampaign + "walk_to_end = 1\n", "", "bad.toml:12: termination.walk_to_end: expected a boolean (true or false), got an integer");
+  rejects(kCampaign + "[gait]\n", "", "TOML syntax error");
+  rejects("samples = 0\n" + kCampaign, "", "bad.toml:1: samples: 0 is out of range (allowed: [1, 1e+06] (draws))");
+  rejects(kCampaign.substr(0, kCampaign.find("step = 1")) + "step = [1, 9]" + kCampaign.substr(kCampaign.find("step = 1") + 8), "",
+          "bad.toml: case 4 (push.step = 9,");
+  rejects(kCampaign + "", "--shard 2/2", "--shard: '2/2' is not a shard (expected K/N with 0 <= K < N");
+  rejects(kCampaign + "", "--inject-failure 8", "--inject-failure: the campaign has 8 episodes");
+}
