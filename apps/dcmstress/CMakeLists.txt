@@ -7,6 +7,7 @@ add_executable(dcmstress
   cmd_step_adjust.cpp
   cmd_run.cpp
   cmd_merge.cpp
+  cmd_check.cpp
   campaign_progress.cpp
   signal_watcher.cpp
 )

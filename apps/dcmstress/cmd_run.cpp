@@ -89,7 +89,7 @@ void run(const RunCommandOptions& o) {
   info.ended = campaign::utc_now();
   campaign::write_manifest(o.out, spec, info);
   if (!info.report.complete()) {
-    throw Interrupted("interrupted with " + std::to_string(info.report.done) + " of " + std::to_string(info.report.total) +
+    throw ExitStatus(130, "interrupted with " + std::to_string(info.report.done) + " of " + std::to_string(info.report.total) +
                       " episodes in " + o.out + "/journal.csv; run the same command with --resume to finish");
   }
   campaign::write_results(o.out, spec, journal.records());

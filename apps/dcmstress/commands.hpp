@@ -4,15 +4,21 @@
 /// the top-level CLI11 app through one of these functions.
 
 #include <stdexcept>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 namespace dcmstress::app {
 
-/// A command stopped by Ctrl-C or SIGTERM with its work kept; main exits 130.
-class Interrupted : public std::runtime_error {
+/// A command that ends with its own exit status (130: interrupted with its
+/// work kept; 3: `check` found a regression); main prints the message.
+class ExitStatus : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  ExitStatus(int status, const std::string& message) : std::runtime_error(message), status_(status) {}
+  int status() const noexcept { return status_; }
+
+ private:
+  int status_;
 };
 
 /// `plan`: the planned DCM/VRP reference of a footstep file as CSV.
@@ -27,5 +33,7 @@ void add_robot_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 /// `dcmstress merge DIR... --out DIR`: the shards of a campaign joined (cmd_merge.cpp).
 void add_merge_command(CLI::App& app);
+/// `dcmstress check DIR --baseline FILE`: recovery rates against a baseline (cmd_check.cpp).
+void add_check_command(CLI::App& app);
 
 }  // namespace dcmstress::app

@@ -1,7 +1,7 @@
 /// @file
 /// dcmstress: the CLI. Thin: parses, calls the libraries, reports.
 /// Exit status: 0 success, 1 internal failure, 2 bad input (CLI, file, config),
-/// 130 interrupted (Ctrl-C) with the work done so far kept.
+/// 3 regression found by `check`, 130 interrupted (Ctrl-C) with the work done so far kept.
 
 #include <exception>
 #include <iostream>
@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   dcmstress::app::add_episode_command(app);
   dcmstress::app::add_run_command(app);
   dcmstress::app::add_merge_command(app);
+  dcmstress::app::add_check_command(app);
 
   try {
     app.parse(argc, argv);
@@ -38,9 +39,9 @@ int main(int argc, char** argv) {
   } catch (const dcmstress::InputError& e) {
     std::cerr << "dcmstress: " << e.what() << "\n";
     return 2;
-  } catch (const dcmstress::app::Interrupted& e) {
+  } catch (const dcmstress::app::ExitStatus& e) {
     std::cerr << "dcmstress: " << e.what() << "\n";
-    return 130;
+    return e.status();
   } catch (const std::exception& e) {
     std::cerr << "dcmstress: internal error: " << e.what() << "\n";
     return 1;

@@ -1,6 +1,7 @@
 # lib/campaign: parsing of user files (CSV, TOML), robot folders, episodes,
 # campaigns, results. May use every library below apps.
 add_library(dcmstress_campaign STATIC
+  src/baseline_check.cpp
   src/build_info.cpp
   src/campaign_output.cpp
   src/campaign_plan.cpp

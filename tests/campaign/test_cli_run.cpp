@@ -164,7 +164,7 @@ TEST_CASE("kill -9 or Ctrl-C in the middle, then --resume, equals an uninterrupt
   require_same_results(whole, stopped);
 }
 
-TEST_CASE("a folder holding another campaign is refused unless --force", "[cli][campaign]") {
+TEST_CASE("a folder holding another campaign is refused unless --force; check against a baseline", "[cli][campaign]") {
   const std::string file = write_file("small.toml", kCampaign);
   const std::string other = write_file("other.toml", kCampaign + "[table]\ny_edges = [0, 20, 30]\n");
   const fs::path out = scratch_dir() / "mine";
@@ -175,6 +175,18 @@ TEST_CASE("a folder holding another campaign is refused unless --force", "[cli][
     CHECK_THAT(r.err, Contains("holds the results of another campaign"));
   }
   CHECK(read(out / "campaign.toml") == kCampaign);
+
+  const auto self = run_cli("check " + q(out) + " --baseline " + q(out / "recovery.csv"));
+  CHECK(self.status == 0);
+  CHECK_THAT(self.out, Contains("8 of 8 bins within tolerance"));
+  std::string raised = read(out / "recovery.csv");
+  const std::size_t at = raised.find("\nankle,180,180,26,26,") + 1;
+  raised.replace(at, raised.find('\n', at) - at, "ankle,180,180,26,26,20,20,0,0,1.0000,0.8389,1.0000");
+  const std::string baseline = write_file("baseline.csv", raised);
+  const auto regressed = run_cli("check " + q(out) + " --baseline " + q(baseline) + " --junit " + q(scratch_dir() / "junit.xml"));
+  CHECK(regressed.status == 3);
+  CHECK_THAT(regressed.out, Contains("REGRESSION ankle,180,180,26,26"));
+  CHECK_THAT(read(scratch_dir() / "junit.xml"), Contains("failures=\"1\""));
   run_ok(other, out, "-j 2 --force");
   CHECK_THAT(read(out / "recovery.csv"), Contains("ankle,90,90,20,30,"));
 }

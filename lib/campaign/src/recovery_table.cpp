@@ -50,7 +50,10 @@ std::string fixed(double value, int digits) {
 std::string bin_text(const Bin& bin, bool last) {
   if (std::isinf(bin.low)) return "all";
   if (bin.low == bin.high) return round_trip_text(bin.low);
-  return "[" + round_trip_text(bin.low) + ", " + round_trip_text(bin.high) + (last ? "]" : ")");
+  std::string text(1, '[');
+  text += round_trip_text(bin.low) + ", " + round_trip_text(bin.high);
+  text += last ? ']' : ')';
+  return text;
 }
 
 }  // namespace

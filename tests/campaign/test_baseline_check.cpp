@@ -1,0 +1,34 @@
+// dcmstress check: a bin regresses only beyond both the tolerance and its
+// own 95 % interval; missing bins fail; JUnit XML counts the failures.
+
+#include <catch2/catch.hpp>
+
+#include "dcmstress/campaign/baseline_check.hpp"
+
+using namespace dcmstress::campaign;
+
+namespace {
+
+RateRow row(const std::string& key, std::size_t n, std::size_t recovered, double ci_high) {
+  return RateRow{key, n, recovered, n ? static_cast<double>(recovered) / static_cast<double>(n) : 0.0, ci_high};
+}
+
+}  // namespace
+
+TEST_CASE("regressions need a drop beyond the tolerance and the interval", "[check]") {
+  const std::vector<RateRow> baseline{row("ankle,90,90,10,10", 20, 18, 0.97), row("ankle,180,180,10,10", 20, 18, 0.97),
+                                      row("ankle,270,270,10,10", 20, 10, 0.7), row("ankle,0,0,10,10", 20, 20, 1.0)};
+  const std::vector<RateRow> results{row("ankle,90,90,10,10", 20, 17, 0.95),     // within tolerance
+                                     row("ankle,180,180,10,10", 4, 3, 0.954),    // 0.15 lower, but few episodes
+                                     row("ankle,270,270,10,10", 20, 2, 0.30)};   // regressed
+  const auto outcomes = check_rates(results, baseline, 0.1);
+  REQUIRE(outcomes.size() == 4);
+  CHECK(outcomes[0].passed);
+  CHECK(outcomes[1].passed);
+  CHECK_FALSE(outcomes[2].passed);
+  CHECK_FALSE(outcomes[3].passed);
+  CHECK_THAT(outcomes[3].message, Catch::Matchers::Contains("missing from the results"));
+  const std::string xml = junit_xml(outcomes, "nightly");
+  CHECK_THAT(xml, Catch::Matchers::Contains("<testsuite name=\"nightly\" tests=\"4\" failures=\"2\">"));
+  CHECK_THAT(xml, Catch::Matchers::Contains("<testcase classname=\"recovery\" name=\"ankle,270,270,10,10\"><failure message=\"rate 0.100"));
+}
