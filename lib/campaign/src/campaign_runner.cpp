@@ -1,6 +1,7 @@
 #include "dcmstress/campaign/campaign_runner.hpp"
 
 #include <charconv>
+#include <exception>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -58,15 +59,23 @@ RunReport run_campaign(const RobotAssets& robot, const CampaignSpec& spec, Journ
   }
 
   std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr failure;  // of the journal (a disk error): stops the run, rethrown below
   std::mutex report_mutex;
   const auto worker = [&] {
     for (;;) {
-      if (options.stop && options.stop->load()) return;
+      if (failed || (options.stop && options.stop->load())) return;
       const std::size_t k = next.fetch_add(1);
       if (k >= todo.size()) return;
       const EpisodeRecord record = run_one(robot, spec, todo[k], options);
       const std::lock_guard lock(report_mutex);
-      journal.append(record);
+      try {
+        journal.append(record);
+      } catch (...) {
+        if (!failure) failure = std::current_exception();
+        failed = true;
+        return;
+      }
       ++report.done;
       ++report.ran;
       if (options.observer) options.observer->on_episode(record, report.done, report.total);
@@ -76,6 +85,7 @@ RunReport run_campaign(const RobotAssets& robot, const CampaignSpec& spec, Journ
   for (unsigned t = 1; t < std::max(1u, options.threads); ++t) pool.emplace_back(worker);
   worker();
   pool.clear();
+  if (failure) std::rethrow_exception(failure);
   return report;
 }
 
