@@ -3,9 +3,23 @@
 /// Each subcommand lives in its own cmd_<name>.cpp and registers itself on
 /// the top-level CLI11 app through one of these functions.
 
+#include <stdexcept>
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace dcmstress::app {
+
+/// A command that ends with its own exit status (130: interrupted with its
+/// work kept; 3: `check` found a regression); main prints the message.
+class ExitStatus : public std::runtime_error {
+ public:
+  ExitStatus(int status, const std::string& message) : std::runtime_error(message), status_(status) {}
+  int status() const noexcept { return status_; }
+
+ private:
+  int status_;
+};
 
 /// `plan`: the planned DCM/VRP reference of a footstep file as CSV.
 void add_plan_command(CLI::App& app);
@@ -15,5 +29,11 @@ void add_step_adjust_command(CLI::App& app);
 void add_episode_command(CLI::App& app);
 /// `dcmstress robot info|check DIR` (cmd_robot.cpp).
 void add_robot_command(CLI::App& app);
+/// `dcmstress run CAMPAIGN --out DIR`: a Monte Carlo campaign (cmd_run.cpp).
+void add_run_command(CLI::App& app);
+/// `dcmstress merge DIR... --out DIR`: the shards of a campaign joined (cmd_merge.cpp).
+void add_merge_command(CLI::App& app);
+/// `dcmstress check DIR --baseline FILE`: recovery rates against a baseline (cmd_check.cpp).
+void add_check_command(CLI::App& app);
 
 }  // namespace dcmstress::app
