@@ -10,17 +10,6 @@ namespace {
 
 constexpr double kLeft = 110, kTop = 50, kRight = 30, kBottom = 70, kCellW = 70, kCellH = 34;
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
-
 std::string rgb(double r, double g, double b) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", static_cast<int>(std::lround(255 * r)),
@@ -49,7 +38,7 @@ std::string render_heatmap_svg(const HeatMap& m) {
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-    << "<text x=\"" << width / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">" << escape(m.title) << "</text>\n";
+    << "<text x=\"" << width / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">" << svg_escape(m.title) << "</text>\n";
   for (std::size_t i = 0; i < columns; ++i) {
     for (std::size_t j = 0; j < rows; ++j) {
       const double v = m.values.at(i).at(j);
@@ -67,14 +56,14 @@ std::string render_heatmap_svg(const HeatMap& m) {
   }
   for (std::size_t i = 0; i < columns; ++i)
     o << "<text x=\"" << kLeft + (i + 0.5) * kCellW << "\" y=\"" << kTop + rows * kCellH + 18
-      << "\" text-anchor=\"middle\">" << escape(m.x_ticks[i]) << "</text>\n";
+      << "\" text-anchor=\"middle\">" << svg_escape(m.x_ticks[i]) << "</text>\n";
   for (std::size_t j = 0; j < rows; ++j)
     o << "<text x=\"" << kLeft - 8 << "\" y=\"" << kTop + (rows - 1 - j + 0.5) * kCellH + 4 << "\" text-anchor=\"end\">"
-      << escape(m.y_ticks[j]) << "</text>\n";
+      << svg_escape(m.y_ticks[j]) << "</text>\n";
   o << "<text x=\"" << kLeft + columns * kCellW / 2 << "\" y=\"" << height - 20 << "\" text-anchor=\"middle\">"
-    << escape(m.x_label) << "</text>\n"
+    << svg_escape(m.x_label) << "</text>\n"
     << "<text transform=\"translate(20," << kTop + rows * kCellH / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
-    << escape(m.y_label) << "</text>\n</svg>\n";
+    << svg_escape(m.y_label) << "</text>\n</svg>\n";
   return o.str();
 }
 

@@ -32,7 +32,9 @@ std::vector<double> ticks(const Range& r) {
   return out;
 }
 
-std::string escape(const std::string& s) {
+}  // namespace
+
+std::string svg_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     if (c == '<') out += "&lt;";
@@ -42,8 +44,6 @@ std::string escape(const std::string& s) {
   }
   return out;
 }
-
-}  // namespace
 
 std::string render_svg(const Figure& f) {
   Range xr;
@@ -59,7 +59,7 @@ std::string render_svg(const Figure& f) {
   o.precision(5);
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << height
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  o << "<text x=\"" << kWidth / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << escape(f.title)
+  o << "<text x=\"" << kWidth / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << svg_escape(f.title)
     << "</text>\n";
   for (std::size_t k = 0; k < f.panels.size(); ++k) {
     const Panel& p = f.panels[k];
@@ -82,7 +82,7 @@ std::string render_svg(const Figure& f) {
     for (double t : ticks(xr))
       o << "<text x=\"" << X(t) << "\" y=\"" << bottom + 16 << "\" text-anchor=\"middle\">" << t << "</text>\n";
     o << "<text transform=\"translate(18," << (top + bottom) / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
-      << escape(p.y_label) << "</text>\n";
+      << svg_escape(p.y_label) << "</text>\n";
     double legend_y = top + 14;
     for (const Series& s : p.series) {
       o << "<polyline fill=\"none\" stroke=\"" << s.color << "\" stroke-width=\"1.4\""
@@ -93,18 +93,18 @@ std::string render_svg(const Figure& f) {
       o << "\"/>\n<line x1=\"" << kWidth - kRight + 10 << "\" x2=\"" << kWidth - kRight + 34 << "\" y1=\"" << legend_y
         << "\" y2=\"" << legend_y << "\" stroke=\"" << s.color << "\" stroke-width=\"2\""
         << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/>\n<text x=\"" << kWidth - kRight + 40 << "\" y=\""
-        << legend_y + 4 << "\">" << escape(s.label) << "</text>\n";
+        << legend_y + 4 << "\">" << svg_escape(s.label) << "</text>\n";
       legend_y += 18;
     }
     if (k + 1 == f.panels.size()) {
       o << "<text x=\"" << kLeft + plot_w / 2 << "\" y=\"" << bottom + 34 << "\" text-anchor=\"middle\">"
-        << escape(f.x_label) << "</text>\n";
+        << svg_escape(f.x_label) << "</text>\n";
       if (!f.windows.empty())
         o << "<text x=\"" << kWidth - kRight + 10 << "\" y=\"" << legend_y + 4 << "\" fill=\"#cc0000\">"
-          << escape(f.window_label) << "</text>\n";
+          << svg_escape(f.window_label) << "</text>\n";
       if (!f.markers.empty())
         o << "<text x=\"" << kWidth - kRight + 10 << "\" y=\"" << legend_y + 22 << "\" fill=\"#888888\">"
-          << escape(f.marker_label) << "</text>\n";
+          << svg_escape(f.marker_label) << "</text>\n";
     }
   }
   o << "</svg>\n";

@@ -31,6 +31,9 @@ struct Figure {
   std::string window_label;
 };
 
+/// Text with <, > and & escaped for SVG.
+std::string svg_escape(const std::string& text);
+
 /// The figure as a standalone SVG document.
 std::string render_svg(const Figure& figure);
 
