@@ -8,6 +8,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "../input_error_message.hpp"
+
 #include "dcmstress/campaign/robot_config.hpp"
 #include "dcmstress/campaign/robot_model.hpp"
 #include "dcmstress/input_error.hpp"
@@ -16,6 +18,7 @@
 
 using namespace dcmstress::campaign;
 using Catch::Matchers::Contains;
+using dcmstress::test::input_error_message;
 
 namespace {
 
@@ -40,17 +43,6 @@ std::string toro_toml_with(const std::string& from, const std::string& to) {
 int line_of(const std::string& text, const std::string& needle) {
   const auto at = text.find(needle);
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-}
-
-template <class F>
-std::string input_error_message(F f) {
-  try {
-    f();
-  } catch (const dcmstress::InputError& e) {
-    return e.what();
-  }
-  FAIL("no InputError thrown");
-  return {};
 }
 
 std::string parse_error(const std::string& text) {

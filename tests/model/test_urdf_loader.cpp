@@ -4,11 +4,14 @@
 
 #include <catch2/catch.hpp>
 
+#include "../input_error_message.hpp"
+
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/model/urdf_loader.hpp"
 #include "toro_fixture.hpp"
 
 using namespace dcmstress::model;
+using dcmstress::test::input_error_message;
 
 TEST_CASE("TORO has 27 joints in the shared depth-first, name-sorted order") {
   const Model model = test::load_toro();
@@ -69,18 +72,6 @@ std::string small_urdf(const std::string& link1_inertial, const std::string& ext
     <parent link="base"/><child link="link1"/><origin xyz="0 0 0.5"/><axis xyz="0 1 0"/>
     <limit lower="-1" upper="1" effort="10" velocity="2"/>
   </joint>)" + extra + "\n</robot>";
-}
-
-// The message of the InputError that f throws; fails the test when f throws none.
-template <class F>
-std::string input_error_message(F f) {
-  try {
-    f();
-  } catch (const dcmstress::InputError& e) {
-    return e.what();
-  }
-  FAIL("no InputError thrown");
-  return {};
 }
 
 const std::string kGoodInertial =

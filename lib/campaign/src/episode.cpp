@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "dcmstress/campaign/robot_model.hpp"
+#include "dcmstress/control/angles.hpp"
 #include "dcmstress/control/gait.hpp"
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/model/kinematics.hpp"
@@ -85,7 +86,7 @@ dcm::FootstepPlan episode_plan(const RobotAssets& robot, const EpisodeSpec& spec
   model::update(robot.model, data, robot.q_nominal, Eigen::VectorXd::Zero(robot.model.nv()));
   const auto foot = [&](std::string_view frame, dcm::Side side) {
     const Eigen::Isometry3d X = model::frame_pose(robot.model, data, *robot.model.find_frame(frame));
-    return dcm::Footstep{X.translation(), std::atan2(X.linear()(1, 0), X.linear()(0, 0)), side};
+    return dcm::Footstep{X.translation(), control::yaw_of(X.linear()), side};
   };
   control::GaitSpec gait = spec.gait;
   gait.step_width = spec.step_width.value_or(robot.config.stance.step_width);

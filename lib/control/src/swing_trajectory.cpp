@@ -1,8 +1,8 @@
 #include "dcmstress/control/swing_trajectory.hpp"
 
+#include "dcmstress/control/angles.hpp"
+
 #include <algorithm>
-#include <cmath>
-#include <numbers>
 
 namespace dcmstress::control {
 namespace {
@@ -23,8 +23,6 @@ Blend bump(double s) {
   return {64.0 * s * s * s * u * u * u, 192.0 * s * s * u * u * (1.0 - 2.0 * s),
           384.0 * s * u * (5.0 * s * s - 5.0 * s + 1.0)};
 }
-
-double wrap_angle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 }  // namespace
 

@@ -1,8 +1,9 @@
 #include "dcmstress/control/walking_controller.hpp"
 
+#include "dcmstress/control/angles.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "dcmstress/dcm/tracking.hpp"
 #include "dcmstress/model/center_of_mass.hpp"
@@ -12,10 +13,8 @@
 namespace dcmstress::control {
 namespace {
 
-double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
-
 /// Yaw halfway between two yaws, on the circle.
-double mid_yaw(double a, double b) { return a + 0.5 * wrap(b - a); }
+double mid_yaw(double a, double b) { return a + 0.5 * wrap_angle(b - a); }
 
 }  // namespace
 
@@ -25,7 +24,7 @@ double heading_at(const dcm::FootstepPlan& plan, const dcm::Phase& phase, const 
   const double from = i == 0 ? mid_yaw(plan[0].yaw, plan[1].yaw) : plan[i].yaw;
   const double to = i + 2 >= n ? mid_yaw(plan[n - 2].yaw, plan[n - 1].yaw) : plan[i + 1].yaw;
   const double s = std::clamp(phase.t / timing.t_ds, 0.0, 1.0);
-  return from + s * wrap(to - from);
+  return from + s * wrap_angle(to - from);
 }
 
 WalkingController::WalkingController(const model::Model& model, const ControllerConfig& config,
@@ -53,7 +52,7 @@ const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& 
   for (int i = 0; i < 2; ++i) {
     const Eigen::Isometry3d& X = frames_.X_W_sole[i];
     in.p_W_sole[i] = X.translation();
-    in.yaw_sole[i] = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
+    in.yaw_sole[i] = yaw_of(X.linear());
   }
   const PipelineOutput& out = pipeline_.update(in);
 

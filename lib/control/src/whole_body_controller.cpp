@@ -1,5 +1,7 @@
 #include "dcmstress/control/whole_body_controller.hpp"
 
+#include "dcmstress/control/angles.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -19,8 +21,6 @@ model::FrameId require_frame(const model::Model& model, const std::string& name)
 }
 
 Eigen::Matrix3d yaw_matrix(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
-
-double yaw_of(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
 }  // namespace
 

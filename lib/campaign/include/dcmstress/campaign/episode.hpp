@@ -14,7 +14,6 @@
 /// when walk_to_end is false, and at most max_time (reason `max_time`).
 
 #include <cmath>
-#include <numbers>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -24,6 +23,7 @@
 
 #include "dcmstress/campaign/episode_spec.hpp"
 #include "dcmstress/campaign/robot_assets.hpp"
+#include "dcmstress/control/angles.hpp"
 #include "dcmstress/control/walking_controller.hpp"
 #include "dcmstress/sim/robot_state.hpp"
 
@@ -42,7 +42,7 @@ struct TouchdownRecord {
   double yaw_target = 0.0;                               ///< rad
   double yaw_landed = 0.0;                               ///< rad
   double error() const { return (p_W_landed - p_W_target).head<2>().norm(); }  ///< m, in xy
-  double yaw_error() const { return std::abs(std::remainder(yaw_landed - yaw_target, 2.0 * std::numbers::pi)); }  ///< rad
+  double yaw_error() const { return std::abs(control::wrap_angle(yaw_landed - yaw_target)); }  ///< rad
 };
 
 struct EpisodeResult {
