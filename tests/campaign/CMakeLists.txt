@@ -3,6 +3,7 @@ dcmstress_test(test_campaign_footstep_csv SOURCES test_footstep_csv.cpp LIBS dcm
 dcmstress_test(test_campaign_robot_config SOURCES test_robot_config.cpp LIBS dcmstress::campaign)
 dcmstress_test(test_campaign_episode_walking SOURCES test_episode_walking.cpp LIBS dcmstress::campaign LABELS sim)
 dcmstress_test(test_campaign_episode_push SOURCES test_episode_push.cpp LIBS dcmstress::campaign LABELS sim)
+dcmstress_test(test_campaign_episode_stumble SOURCES test_episode_stumble.cpp LIBS dcmstress::campaign LABELS sim)
 foreach(unit counter_random campaign_toml campaign_plan recovery_table baseline_check)
   dcmstress_test(test_campaign_${unit} SOURCES test_${unit}.cpp LIBS dcmstress::campaign LABELS unit)
 endforeach()

@@ -70,7 +70,7 @@ TEST_CASE("TORO's robot folder loads into plain structs") {
   CHECK(config.step_limits.y == Approx(0.15));
   CHECK(config.step_limits.min_foot_distance == Approx(0.18));
   CHECK(config.controller.k_xi.x() == Approx(3.0));
-  CHECK(config.controller.swing_frequency == Approx(30.0));
+  CHECK(config.controller.swing_frequency == Approx(15.0));
   CHECK(config.sim.ground_friction == Approx(0.9));
   CHECK(config.sim.foot_foot_collision);
   CHECK(config.sim.fall_pelvis_min_height == Approx(0.60));

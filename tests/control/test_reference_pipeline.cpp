@@ -36,6 +36,8 @@ struct Run {
   double max_xi_ref_step = 0.0;       ///< m, largest tick-to-tick change of xi_ref late in the swing
   double touchdown_xi_ref_step = 0.0; ///< m, the change on the touchdown tick
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  control::SwingReference ds_swing;   ///< the landing foot's reference on the last tick (double support)
+  double ds_time = 0.0;               ///< s into the double support on that tick
 };
 
 Run run(control::Strategy strategy, double swing_error, const Eigen::Vector2d& xi_offset) {
@@ -60,6 +62,10 @@ Run run(control::Strategy strategy, double swing_error, const Eigen::Vector2d& x
     const double step = (out.reference.xi_W - last_ref).norm();
     if (t > t_ss1 + 0.4) r.max_xi_ref_step = std::max(r.max_xi_ref_step, step);
     if (out.touchdown) r.touchdown_xi_ref_step = step;
+    if (out.phase.support == dcm::Support::Double && out.phase.step == 1) {
+      r.ds_swing = out.swing;
+      r.ds_time = out.phase.t;
+    }
     last_ref = out.reference.xi_W;
     xi_plan = out.planned.xi_W;
   }
@@ -102,4 +108,13 @@ TEST_CASE("the ankle strategy never moves a footstep", "[pipeline]") {
   const dcm::FootstepPlan plan = four_steps();
   const Run r = run({control::Stepping::Off, false}, 0.0, Eigen::Vector2d(-0.06, 0.0));
   for (std::size_t k = 0; k < plan.size(); ++k) CHECK((r.plan_after[k].p_W - plan[k].p_W).norm() < 1e-12);
+}
+
+TEST_CASE("in the double support the landing foot's reference keeps descending from the target", "[pipeline]") {
+  const Run r = run({control::Stepping::Off, true}, 0.0, Eigen::Vector2d::Zero());
+  const control::SwingConfig swing;
+  REQUIRE(r.ds_time > 0.04);
+  CHECK((r.ds_swing.p_W.head<2>() - r.target.head<2>()).norm() < 1e-12);
+  CHECK(r.ds_swing.p_W.z() == Approx(r.target.z() - swing.touchdown_depth - swing.search_speed * r.ds_time));
+  CHECK(r.ds_swing.v_W.z() == Approx(-swing.search_speed));
 }

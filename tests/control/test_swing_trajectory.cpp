@@ -77,3 +77,17 @@ TEST_CASE("vertical velocity and acceleration agree with central differences", "
     CHECK(r.v_W.z() == Approx(dz).margin(1e-6));
   }
 }
+
+TEST_CASE("past the swing duration the reference holds x, y and yaw and keeps descending", "[swing]") {
+  SwingConfig config;
+  SwingTrajectory swing(config);
+  swing.start(kLiftoff, 0.0, kTarget, kT);
+  const SwingReference end = swing.update(kT, kTarget, 0.2);
+  const SwingReference late = swing.update(kT + 0.04, kTarget, 0.2);
+  CHECK((late.p_W.head<2>() - end.p_W.head<2>()).norm() < 1e-12);
+  CHECK(late.p_W.z() == Approx(end.p_W.z() - 0.04 * config.search_speed));
+  CHECK(late.v_W.z() == Approx(-config.search_speed));
+  CHECK(late.v_W.head<2>().norm() < 1e-12);
+  CHECK(late.a_W.norm() < 1e-9);
+  CHECK(late.yaw == Approx(0.2));
+}

@@ -105,6 +105,13 @@ const PipelineOutput& ReferencePipeline::update(const PipelineInput& in) {
     } else if (adjusted) {
       waypoint = dcm::VrpWaypointOverride{k, v_push};
     }
+  } else if (swing_.duration() > 0.0) {
+    // Double support: the landing foot's late-touchdown reference, which the
+    // whole-body controller follows until the foot's contact force confirms it.
+    const std::size_t k = phase.step + 1;
+    out_.swing_side = plan_[k].side;
+    out_.p_W_swing_target << swing_.target_xy(), plan_[k].p_W.z();
+    out_.swing = swing_.update(timing_.t_ss + std::max(0.0, phase.t), out_.p_W_swing_target, plan_[k].yaw);
   }
 
   out_.reference = waypoint ? planned_.evaluate(phase, *waypoint) : out_.planned;

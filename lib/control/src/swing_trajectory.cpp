@@ -41,6 +41,7 @@ void SwingTrajectory::start(const Eigen::Vector3d& p_W_liftoff, double yaw_lifto
 
 SwingReference SwingTrajectory::update(double t, const Eigen::Vector3d& p_W_target,
                                        double yaw_target) {
+  const double late = std::max(0.0, t - duration_);
   t = std::clamp(t, 0.0, duration_);
   const double remaining = duration_ - t;
   if (remaining > config_.freeze_time && (p_W_target.head<2>() - target_xy_).norm() > 1e-12) {
@@ -64,6 +65,10 @@ SwingReference SwingTrajectory::update(double t, const Eigen::Vector3d& p_W_targ
   ref.p_W.z() = z_liftoff_ + dz * b.b + config_.apex_height * h.b;
   ref.v_W.z() = (dz * b.db + config_.apex_height * h.db) / T;
   ref.a_W.z() = (dz * b.ddb + config_.apex_height * h.ddb) / (T * T);
+  if (late > 0.0) {
+    ref.p_W.z() -= config_.search_speed * late;
+    ref.v_W.z() = -config_.search_speed;
+  }
 
   const double dyaw = wrap_angle(yaw_target - yaw_liftoff_);
   ref.yaw = yaw_liftoff_ + dyaw * b.b;

@@ -21,7 +21,7 @@ namespace dcmstress::control {
 /// Gains of the whole-body controller.
 struct Gains {
   Eigen::Vector3d k_xi{3.0, 3.0, 3.0};  ///< 1/s, DCM tracking gain K_xi (seed paper eq. (10))
-  double swing_frequency = 30.0;        ///< rad/s, natural frequency of the swing-foot error
+  double swing_frequency = 15.0;        ///< rad/s, natural frequency of the swing-foot error
                                         ///< (position and orientation), critically damped
   double torso_kp = 500.0;              ///< N m/rad, torso orientation stiffness
   double torso_kd = 60.0;               ///< N m s/rad

@@ -69,7 +69,8 @@ struct PipelineOutput {
   std::optional<dcm::StepAdjustment> adjustment;  ///< when the stepping strategy ran
   bool swinging = false;         ///< single support: one foot follows `swing`
   dcm::Side swing_side = dcm::Side::Left;
-  SwingReference swing;
+  SwingReference swing;          ///< in a double support: the landing foot's late-touchdown
+                                 ///< reference, followed until its touchdown is confirmed
   Eigen::Vector3d p_W_swing_target = Eigen::Vector3d::Zero();  ///< m, the (adjusted) landing target
   std::optional<Touchdown> touchdown;  ///< set on the tick a double support begins
 };

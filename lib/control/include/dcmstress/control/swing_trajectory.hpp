@@ -14,6 +14,10 @@
 /// minus `touchdown_depth`, plus a bump of height `apex_height` at mid-swing
 /// (64 s^3 (1 - s)^3, zero velocity and acceleration at both ends).
 /// Yaw: a minimum-jerk blend from lift-off yaw to target yaw.
+/// Late touchdown: past the swing duration the reference holds x, y and yaw
+/// and keeps descending at `search_speed`, so that a foot still in the air
+/// (a soft swing leg, a disturbance, lower ground) is pressed down until its
+/// contact force confirms the touchdown, instead of hovering at the end point.
 
 #include <Eigen/Core>
 
@@ -27,6 +31,7 @@ struct SwingConfig {
                                    ///< that contact is made even with tracking errors
   double freeze_time = 0.05;       ///< s before the end of the swing after which a moving
                                    ///< target is no longer followed
+  double search_speed = 0.2;       ///< m/s, descent of the reference after the swing duration
 };
 
 /// The swing-foot reference at one instant (world frame).
@@ -47,9 +52,9 @@ class SwingTrajectory {
   void start(const Eigen::Vector3d& p_W_liftoff, double yaw_liftoff,
              const Eigen::Vector3d& p_W_target, double duration);
 
-  /// The reference at local swing time t in [0, duration] for the current
-  /// target; a moved target is re-planned from the reference state at this t.
-  /// Allocation-free.
+  /// The reference at local swing time t >= 0 for the current target; a moved
+  /// target is re-planned from the reference state at this t. For t > duration:
+  /// the end point, lowered by search_speed (t - duration). Allocation-free.
   SwingReference update(double t, const Eigen::Vector3d& p_W_target, double yaw_target);
 
   /// The horizontal target the reference currently heads for.
