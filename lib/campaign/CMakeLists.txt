@@ -10,6 +10,7 @@ add_library(dcmstress_campaign STATIC
   src/counter_random.cpp
   src/episode.cpp
   src/episode_output.cpp
+  src/episode_pool.cpp
   src/episode_record.cpp
   src/episode_toml.cpp
   src/footstep_csv.cpp

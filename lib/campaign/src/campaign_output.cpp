@@ -167,6 +167,7 @@ void write_manifest(const fs::path& out, const CampaignSpec& spec, const RunInfo
                    {"started", info.started},
                    {"ended", info.ended},
                    {"threads", info.threads},
+                   {"ranks", info.ranks},
                    {"shard", std::to_string(info.shard.index) + "/" + std::to_string(info.shard.count)},
                    {"episodes_in_campaign", episode_count(spec)},
                    {"episodes_in_shard", info.report.total},

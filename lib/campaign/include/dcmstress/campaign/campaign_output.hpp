@@ -3,7 +3,7 @@
 /// The output folder of a campaign run:
 ///   campaign.toml   the campaign file as given (merge reads it back)
 ///   campaign.json   the resolved campaign: every default filled in, grids expanded
-///   manifest.json   build, host, times, threads, shard, counts
+///   manifest.json   build, host, times, threads, MPI ranks, shard, counts
 ///   journal.csv     rows in completion order (journal.hpp)
 ///   episodes.csv    the same rows sorted by index
 ///   recovery.csv    per strategy and bin: n, recovered, rate, Wilson 95 % interval
@@ -43,7 +43,8 @@ void prepare_output_folder(const std::filesystem::path& out, const CampaignSpec&
 struct RunInfo {
   std::string command;         ///< the command line
   std::string started, ended;  ///< UTC, ISO 8601
-  unsigned threads = 1;
+  unsigned threads = 1;        ///< per rank
+  std::size_t ranks = 1;       ///< of an MPI run; 1 otherwise
   Shard shard;
   RunReport report;
   bool interrupted = false;

@@ -4,14 +4,18 @@
 /// does not hold yet, on a pool of threads taking the next episode as they
 /// free up (fallen episodes end early). Every episode is the real
 /// run_episode; one that throws is recorded as outcome `error` with the
-/// message as reason, and the campaign goes on.
+/// message as reason, and the campaign goes on. The parts (the pending
+/// episodes, the journal as an EpisodeSink) serve other executors too (MPI).
 
 #include <atomic>
 #include <cstddef>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dcmstress/campaign/campaign_spec.hpp"
+#include "dcmstress/campaign/episode_pool.hpp"
 #include "dcmstress/campaign/episode_record.hpp"
 #include "dcmstress/campaign/journal.hpp"
 #include "dcmstress/campaign/robot_assets.hpp"
@@ -49,6 +53,34 @@ struct RunReport {
   std::size_t done = 0;      ///< in the journal now
   std::size_t ran = 0;       ///< by this call
   bool complete() const { return done == total; }
+};
+
+/// What a run of a shard has to do: its counts so far and the episodes the
+/// journal lacks, in index order.
+struct PendingEpisodes {
+  RunReport report;                ///< total and done; ran = 0
+  std::vector<std::size_t> todo;
+};
+
+/// The episodes of the shard that are not among the journal's records.
+/// @throws dcmstress::InputError if the journal holds episodes outside the shard.
+PendingEpisodes pending_episodes(const CampaignSpec& spec, const Journal& journal, const Shard& shard);
+
+/// The journal as the sink of finished episodes: each is appended, counted
+/// in the report and shown to the observer, one at a time (thread-safe).
+class JournalSink final : public EpisodeSink {
+ public:
+  JournalSink(Journal& journal, RunReport report, RunObserver* observer)
+      : journal_(journal), report_(report), observer_(observer) {}
+  void finished(const EpisodeRecord& record) override;
+  /// The counts so far (not thread-safe against finished()).
+  const RunReport& report() const { return report_; }
+
+ private:
+  Journal& journal_;
+  RunReport report_;
+  RunObserver* observer_;
+  std::mutex mutex_;
 };
 
 /// Runs what the journal lacks of the shard.
