@@ -24,6 +24,18 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Optional: the MPI executor of `dcmstress run` (OpenMPI, libopenmpi-dev); the
+# C API only, not the deprecated C++ bindings.
+option(DCMSTRESS_WITH_MPI "Build the MPI executor of dcmstress run if MPI is found" ON)
+if(DCMSTRESS_WITH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  message(STATUS "dcmstress run: MPI executor on (${MPIEXEC_EXECUTABLE})")
+else()
+  message(STATUS "dcmstress run: no MPI executor (MPI not found or DCMSTRESS_WITH_MPI=OFF)")
+endif()
 
 include(cmake/dcmstress_helpers.cmake)
 

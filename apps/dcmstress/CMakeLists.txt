@@ -9,6 +9,7 @@ add_executable(dcmstress
   cmd_merge.cpp
   cmd_check.cpp
   campaign_progress.cpp
+  mpi_launch.cpp
   signal_watcher.cpp
 )
 target_compile_definitions(dcmstress PRIVATE DCMSTRESS_VERSION="${PROJECT_VERSION}")
@@ -16,3 +17,14 @@ target_link_libraries(dcmstress PRIVATE dcmstress::common dcmstress::campaign dc
   nlohmann_json::nlohmann_json)
 find_package(Threads REQUIRED)
 target_link_libraries(dcmstress PRIVATE Threads::Threads)
+
+# The MPI executor of `run` (mpi_run.hpp): the only code that sees MPI, linked
+# into the app alone; without MPI a stub says that this build has none.
+if(MPI_CXX_FOUND)
+  add_library(dcmstress_mpi STATIC mpi_run.cpp mpi_coordinator.cpp mpi_worker.cpp)
+  target_link_libraries(dcmstress_mpi PRIVATE MPI::MPI_CXX)
+else()
+  add_library(dcmstress_mpi STATIC mpi_run_unavailable.cpp)
+endif()
+target_link_libraries(dcmstress_mpi PUBLIC dcmstress::common dcmstress::campaign CLI11::CLI11)
+target_link_libraries(dcmstress PRIVATE dcmstress_mpi)

@@ -8,6 +8,7 @@ SignalWatcher::SignalWatcher(std::function<void()> on_signal) {
   sigemptyset(&waited_);
   sigaddset(&waited_, SIGINT);
   sigaddset(&waited_, SIGTERM);
+  sigaddset(&waited_, SIGUSR2);
   sigaddset(&waited_, SIGUSR1);  // sent by the destructor to end the watcher
   pthread_sigmask(SIG_BLOCK, &waited_, &previous_);
   watcher_ = std::thread([this, on_signal = std::move(on_signal)] {

@@ -1,9 +1,13 @@
 #pragma once
 /// @file
-/// Ctrl-C (SIGINT) and SIGTERM for a long command, without a global flag:
-/// while a SignalWatcher lives, both signals are blocked in this thread and
-/// in every thread it starts, and one watcher thread waits for them with
-/// sigwait() and raises stop(). Construct it before starting worker threads.
+/// Ctrl-C (SIGINT), SIGTERM and SIGUSR2 for a long command, without a
+/// global flag: while a SignalWatcher lives, these signals are blocked in
+/// this thread and in every thread it starts, and one watcher thread waits
+/// for them with sigwait() and raises stop(). Construct it before starting
+/// worker threads (and before MPI_Init, whose threads inherit the mask).
+/// SIGUSR2 is for MPI runs: OpenMPI's mpirun forwards it to every rank at
+/// once, while on SIGINT or SIGTERM it signals the ranks only a second
+/// later and kills them a second after that.
 
 #include <atomic>
 #include <csignal>

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Test helper: runs the built dcmstress binary (path in DCMSTRESS_EXE) with
-/// arguments, capturing its exit status, stdout and stderr.
+/// arguments, or any shell command, capturing its exit status, stdout and stderr.
 
 #include <sys/wait.h>
 
@@ -42,10 +42,10 @@ inline std::string write_file(const std::string& name, const std::string& text) 
   return path.string();
 }
 
-/// Runs `dcmstress ARGS` (ARGS as one shell-quoted string).
-inline CliResult run_cli(const std::string& args) {
+/// Runs a shell command line, capturing its exit status, stdout and stderr.
+inline CliResult run_shell(const std::string& command_line) {
   const auto err_path = scratch_dir() / "stderr.txt";
-  const std::string command = std::string("'") + DCMSTRESS_EXE + "' " + args + " 2>'" + err_path.string() + "'";
+  const std::string command = command_line + " 2>'" + err_path.string() + "'";
   CliResult result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) {
@@ -63,6 +63,11 @@ inline CliResult run_cli(const std::string& args) {
   text << err.rdbuf();
   result.err = text.str();
   return result;
+}
+
+/// Runs `dcmstress ARGS` (ARGS as one shell-quoted string).
+inline CliResult run_cli(const std::string& args) {
+  return run_shell(std::string("'") + DCMSTRESS_EXE + "' " + args);
 }
 
 }  // namespace dcmstress::test

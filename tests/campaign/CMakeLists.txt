@@ -11,3 +11,11 @@ dcmstress_test(test_campaign_cli_run SOURCES test_cli_run.cpp LABELS campaign)
 target_include_directories(test_campaign_cli_run PRIVATE ${PROJECT_SOURCE_DIR}/tests/apps)
 target_compile_definitions(test_campaign_cli_run PRIVATE DCMSTRESS_EXE="$<TARGET_FILE:dcmstress>")
 add_dependencies(test_campaign_cli_run dcmstress)
+# The same under mpirun, when this build has the MPI executor.
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  dcmstress_test(test_campaign_cli_mpi SOURCES test_cli_mpi.cpp LABELS campaign)
+  target_include_directories(test_campaign_cli_mpi PRIVATE ${PROJECT_SOURCE_DIR}/tests/apps)
+  target_compile_definitions(test_campaign_cli_mpi PRIVATE DCMSTRESS_EXE="$<TARGET_FILE:dcmstress>"
+                             MPIRUN="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(test_campaign_cli_mpi dcmstress)
+endif()

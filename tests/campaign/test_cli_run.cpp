@@ -5,88 +5,22 @@
 
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
-#include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
-#include "run_cli.hpp"
+#include "cli_run_helpers.hpp"
 
 using Catch::Matchers::Contains;
-using dcmstress::test::run_cli;
-using dcmstress::test::scratch_dir;
-using dcmstress::test::write_file;
+using namespace dcmstress::test;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kCampaign =
-    "strategies = [\"ankle\", \"ankle+stepping\"]\nseed = 11\n[gait]\nsteps = 3\n[push]\nstep = 1\n"
-    "offset = { distribution = \"uniform\", min = 0.0, max = 0.2 }\ndirection_deg = [90, 180]\nimpulse = [10, 26]\n"
-    "[termination]\nsettle_time = 0.3\n";
-
-/// The same walk with 18 episodes, long enough to be stopped in the middle.
-const std::string kLonger =
-    "strategies = [\"ankle\", \"ankle+stepping\"]\nseed = 5\n[gait]\nsteps = 3\n[push]\nstep = 1\n"
-    "offset = { distribution = \"uniform\", min = 0.0, max = 0.2 }\ndirection_deg = [90, 180, 270]\nimpulse = [10, 18, 26]\n"
-    "[termination]\nsettle_time = 0.3\n";
-
-const char* const kResultFiles[] = {"episodes.csv", "recovery.csv", "summary.json", "report.md",
-                                    "recovery_ankle.svg", "difference_ankle+stepping_minus_ankle.svg"};
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-/// The path single-quoted for the shell.
-std::string q(const fs::path& p) {
-  std::string quoted(1, '\'');
-  quoted += p.string();
-  quoted += '\'';
-  return quoted;
-}
-
-/// Runs the campaign file into out; requires success.
-void run_ok(const std::string& file, const fs::path& out, const std::string& flags) {
-  const auto r = run_cli("run " + q(file) + " --out " + q(out) + " -q " + flags);
-  INFO(r.err);
-  REQUIRE(r.status == 0);
-}
-
-void require_same_results(const fs::path& a, const fs::path& b) {
-  for (const char* name : kResultFiles) {
-    INFO(name);
-    REQUIRE(fs::exists(a / name));
-    CHECK(read(a / name) == read(b / name));
-  }
-}
-
-std::size_t lines(const fs::path& file) {
-  const std::string text = read(file);
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
-
-/// Starts a run in the background, waits until the journal holds `rows`
-/// episodes (or the run ended), then sends `signal`; the run's exit status.
-int interrupt_run(const std::string& file, const fs::path& out, std::size_t rows, const char* signal) {
-  const fs::path journal = out / "journal.csv";
-  const std::string script = write_file("interrupt.sh",
-      q(DCMSTRESS_EXE) + " run " + q(file) + " --out " + q(out) + " -q -j 1 >/dev/null 2>&1 &\n"
-      "pid=$!\n"
-      "while kill -0 $pid 2>/dev/null && [ \"$(cat " + q(journal) + " 2>/dev/null | wc -l)\" -lt " + std::to_string(rows + 1) + " ]; do\n"
-      "  sleep 0.02\n"
-      "done\n"
-      "kill -" + signal + " $pid\n"
-      "{ wait $pid; } 2>/dev/null\n");
-  const int raw = std::system(("bash " + q(script)).c_str());
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+/// `dcmstress run` of the campaign file into out, -j 1, as a shell command line.
+std::string run_command(const std::string& file, const fs::path& out) {
+  return q(DCMSTRESS_EXE) + " run " + q(file) + " --out " + q(out) + " -q -j 1";
 }
 
 }  // namespace
@@ -142,7 +76,7 @@ TEST_CASE("kill -9 or Ctrl-C in the middle, then --resume, equals an uninterrupt
   const fs::path whole = scratch_dir() / "whole", killed = scratch_dir() / "killed", stopped = scratch_dir() / "stopped";
   run_ok(file, whole, "-j 2");
 
-  interrupt_run(file, killed, 4, "9");
+  interrupt_run(run_command(file, killed), killed, 4, "9");
   REQUIRE_FALSE(fs::exists(killed / "episodes.csv"));
   REQUIRE(lines(killed / "journal.csv") < 19);
   std::ofstream(killed / "journal.csv", std::ios::app) << "12,ankle,1,SS,0.1";  // a torn last row
@@ -152,7 +86,7 @@ TEST_CASE("kill -9 or Ctrl-C in the middle, then --resume, equals an uninterrupt
   run_ok(file, killed, "-j 2 --resume");
   require_same_results(whole, killed);
 
-  CHECK(interrupt_run(file, stopped, 3, "INT") == 130);
+  CHECK(interrupt_run(run_command(file, stopped), stopped, 3, "INT") == 130);
   REQUIRE_FALSE(fs::exists(stopped / "episodes.csv"));
   const std::size_t kept = lines(stopped / "journal.csv") - 1;
   CHECK(kept >= 3);
