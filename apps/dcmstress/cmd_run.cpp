@@ -171,8 +171,9 @@ void add_run_command(CLI::App& app) {
       "is printed. Ctrl-C lets the running episodes finish and exits with status 130; --resume continues.\n"
       "Under MPI (OpenMPI's 'mpirun -n N dcmstress run ...', detected by OMPI_COMM_WORLD_SIZE > 1, or --mpi)\n"
       "rank 0 writes --out and hands out episodes one at a time to whichever rank is free; every rank, rank 0\n"
-      "included, runs -j threads (default 1 under MPI). mpirun turns Ctrl-C into SIGTERM to every rank and kills\n"
-      "them 1 s later (--mca odls_base_sigkill_timeout S to wait longer); finished episodes are in the journal.");
+      "included, runs -j threads (default 1 under MPI). On Ctrl-C or SIGTERM mpirun signals the ranks a second\n"
+      "later and kills them a second after that; 'kill -USR2 <mpirun pid>' reaches every rank at once and lets the\n"
+      "running episodes finish (exit status 130). Finished episodes are in the journal either way.");
   cmd->add_option("campaign", o->file, "campaign file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->add_option("-j,--jobs", o->threads, "threads (default: all cores; under MPI: 1 per rank)");

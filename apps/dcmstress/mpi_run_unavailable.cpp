@@ -9,9 +9,9 @@ namespace dcmstress::app {
 std::optional<campaign::RunReport> run_campaign_under_mpi(const MpiLaunch& launch, MpiRunSteps&, const campaign::Shard&,
                                                           const campaign::PoolOptions&) {
   throw InputError(launch.describe() +
-                   ": this dcmstress was built without MPI (CMake found no MPI; install libopenmpi-dev, then "
-                   "reconfigure and rebuild), so it cannot share a campaign between ranks; run it without mpirun "
-                   "(-j threads), or split the campaign with --shard K/N");
+                   ": this dcmstress was built without MPI (CMake found none, or DCMSTRESS_WITH_MPI=OFF; install "
+                   "libopenmpi-dev, then reconfigure and rebuild), so it cannot share a campaign between ranks; run it "
+                   "without mpirun (-j threads), or split the campaign with --shard K/N");
 }
 
 }  // namespace dcmstress::app

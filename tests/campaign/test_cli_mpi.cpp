@@ -76,7 +76,8 @@ TEST_CASE("under mpirun an injected failure is recorded as error and bad input e
   CHECK_FALSE(fs::exists(scratch_dir() / "bad-out"));
 }
 
-TEST_CASE("an MPI run stopped with SIGUSR2 and a journal cut short are completed by --resume under mpirun", "[cli][campaign][mpi]") {
+TEST_CASE("an MPI run stopped with SIGUSR2 and a journal cut short are completed by --resume under mpirun",
+          "[cli][campaign][mpi]") {
   const std::string file = write_file("longer.toml", kLonger);
   const fs::path whole = scratch_dir() / "whole", stopped = scratch_dir() / "stopped", cut = scratch_dir() / "cut";
   run_ok(file, whole, "-j 2");
