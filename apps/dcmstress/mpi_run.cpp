@@ -73,7 +73,7 @@ std::vector<int> statuses_of_all(const MpiSession& session, const StepResult& ow
   return all;
 }
 
-/// Rank 0's set-up status, on every rank (collective).
+/// Rank 0's set-up status, on every rank (collective; `own` is read on rank 0 only).
 int status_of_coordinator(const StepResult& own) {
   int status = own.status;
   MPI_Bcast(&status, 1, MPI_INT, mpi_protocol::kCoordinator, MPI_COMM_WORLD);
@@ -98,7 +98,7 @@ std::optional<campaign::RunReport> run_campaign_under_mpi(const MpiLaunch& launc
     const auto failed = std::find_if(load_statuses.begin(), load_statuses.end(), [](int s) { return s != 0; });
     if (failed != load_statuses.end())
       throw ExitStatus(*failed, "rank " + std::to_string(failed - load_statuses.begin()) +
-                                    " could not load the campaign (its message is above); nothing was run");
+                                    " could not load the campaign (see its message); nothing was run");
   } else {
     if (load_statuses[mpi_protocol::kCoordinator] == 0) loaded.rethrow_if_failed();
     if (std::any_of(load_statuses.begin(), load_statuses.end(), [](int s) { return s != 0; })) return std::nullopt;
