@@ -78,6 +78,10 @@ TEST_CASE("bad campaign files name file, line, key and what is allowed", "[campa
   rejects(kHead + "[push]\nstep = 3\ndirection_deg = 180\nimpulse = { distribution = \"uniform\", min = 1, max = 9 }\n",
           "c.toml:1: table: missing: push.impulse is a distribution");
   rejects(kHead + push + "[table]\nx = \"push.force\"\n", "table.x: 'push.force' is not a parameter of this campaign");
+  rejects(kHead + push + "[table]\ny = \"swing_touchdown_error_x\"\n",
+          "table.y: swing_touchdown_error_x is a result: give y_edges (bin edges, m)");
+  rejects(kHead + push + "[table]\ny = \"swing_touchdown_error_x\"\ny_edges = [0, -0.1]\n",
+          "table.y_edges: bin edges must be strictly ascending");
   rejects(kHead + push + "[table]\ny_edges = [20, 30]\n", "table.y_edges: the edges must cover every value of push.impulse");
   rejects(kHead + push + "phase = \"XS\"\n", "'XS' is not a phase (allowed: SS, DS)");
   rejects("strategies = [\"ankle\", \"hop\"]\nseed = 1\n" + push, "c.toml:1: strategies: 'hop' is not a strategy");

@@ -52,6 +52,8 @@ TEST_CASE("a swing foot held back 8 cm and more: stumble recovery walks on, with
   INFO("on: " << on.reason << ", off: " << off.reason);
   CHECK(touchdown_error_x(on) < -0.08);
   CHECK(touchdown_error_x(off) < -0.08);
+  REQUIRE(on.swing_touchdown_error_x);
+  CHECK(*on.swing_touchdown_error_x == Approx(touchdown_error_x(on)).margin(1e-3));
   CHECK(on.outcome == Outcome::Recovered);
   CHECK(on.steps_completed == 11);
   CHECK(off.outcome == Outcome::Fell);

@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <optional>
+
 #include "dcmstress/campaign/campaign_toml.hpp"
 #include "dcmstress/campaign/episode_record.hpp"
 #include "dcmstress/campaign/recovery_table.hpp"
@@ -76,9 +78,48 @@ TEST_CASE("an episodes.csv row reads back to the same row", "[recovery]") {
   const std::string row = episodes_csv_row(kSpec, r);
   CHECK_THAT(row, Catch::Matchers::StartsWith("17,ankle+stepping,3,SS,0.05,180,12.345678901234567,0.1,fell,pelvis_low,3.25,4.1,0,"));
   CHECK_THAT(row, Catch::Matchers::Contains(",0.30000000000000004,"));
+  CHECK_THAT(row, Catch::Matchers::EndsWith(",\n"));  // no swing touchdown error
   const EpisodeRecord back = parse_episodes_csv_row(kSpec, row.substr(0, row.size() - 1), "j.csv:2");
   CHECK(episodes_csv_row(kSpec, back) == row);
+  EpisodeRecord stumbled = r;
+  stumbled.swing_touchdown_error_x = -0.0875;
+  const std::string stumbled_row = episodes_csv_row(kSpec, stumbled);
+  CHECK_THAT(stumbled_row, Catch::Matchers::EndsWith(",-0.0875\n"));
+  const EpisodeRecord stumbled_back = parse_episodes_csv_row(kSpec, stumbled_row.substr(0, stumbled_row.size() - 1), "j.csv:3");
+  CHECK(stumbled_back.swing_touchdown_error_x == -0.0875);
   CHECK_THROWS_AS(parse_episodes_csv_row(kSpec, "17,ankle,3", "j.csv:2"), dcmstress::InputError);
   const EpisodeRecord e = error_record(3, 0, r.values, "bad, \"quoted\"\nthing");
   CHECK_THAT(episodes_csv_row(kSpec, e), Catch::Matchers::Contains(",error,bad   quoted  thing,"));
+}
+
+TEST_CASE("a table binned by the swing touchdown error leaves episodes without one out of its bins", "[recovery]") {
+  const CampaignSpec spec = parse_campaign_spec(
+      "strategies = [\"ankle\", \"ankle/no-stumble\"]\nseed = 1\n[swing_disturbance]\nstep = 3\noffset = 0.3\n"
+      "direction_deg = 180\nimpulse = [10, 20]\n[table]\nx = \"swing.impulse\"\ny = \"swing_touchdown_error_x\"\n"
+      "y_edges = [-0.1, -0.08, 0]\n",
+      "s.toml");
+  REQUIRE(spec.y.result);
+  const auto stumbled = [](std::size_t index, std::size_t strategy, double impulse, Outcome outcome,
+                           std::optional<double> error_x) {
+    EpisodeRecord r;
+    r.index = index;
+    r.strategy = strategy;
+    r.values = {3, 0.3, 180, impulse, 0.1};
+    r.outcome = outcome;
+    r.swing_touchdown_error_x = error_x;
+    return r;
+  };
+  const std::vector<EpisodeRecord> records{
+      stumbled(0, 0, 20, Outcome::Recovered, -0.09), stumbled(1, 1, 20, Outcome::Fell, -0.09),
+      stumbled(2, 0, 10, Outcome::Recovered, -0.05), stumbled(3, 1, 10, Outcome::Fell, std::nullopt),
+  };
+  const RecoveryTable t = recovery_table(spec, records);
+  REQUIRE(t.y_bins.size() == 2);
+  CHECK(t.cells[0][1][0].n == 1);         // ankle, 20 N s, [-0.1, -0.08)
+  CHECK(t.cells[0][1][0].recovered == 1);
+  CHECK(t.cells[1][1][0].n == 1);
+  CHECK(t.cells[1][1][0].recovered == 0);
+  CHECK(t.cells[0][0][1].n == 1);         // ankle, 10 N s, [-0.08, 0]
+  CHECK(t.cells[1][0][0].n + t.cells[1][0][1].n == 0);  // fell before touchdown: in no bin
+  CHECK(t.totals[1].n == 2);
 }

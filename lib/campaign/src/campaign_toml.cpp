@@ -150,10 +150,20 @@ TableAxis read_axis(StrictTomlTable& t, const char* key, const char* edges_key, 
   TableAxis axis;
   axis.parameter = t.has(key) ? t.string(key) : fallback;
   if (axis.parameter.empty()) return axis;
+  if (axis.parameter == kSwingTouchdownErrorAxis) {
+    axis.result = true;
+    if (!t.has(edges_key)) t.error(key, axis.parameter + " is a result: give " + edges_key + " (bin edges, m)");
+    axis.edges = t.numbers(edges_key, 2, -10.0, 10.0, "m");
+    if (!std::is_sorted(axis.edges.begin(), axis.edges.end()) ||
+        std::adjacent_find(axis.edges.begin(), axis.edges.end()) != axis.edges.end())
+      t.error(edges_key, "bin edges must be strictly ascending");
+    return axis;
+  }
   const auto p = std::find_if(parameters.begin(), parameters.end(), [&](const Parameter& q) { return q.name == axis.parameter; });
   if (p == parameters.end()) {
     std::string names;
     for (const Parameter& q : parameters) names += (names.empty() ? "" : ", ") + q.name;
+    names += std::string(", ") + kSwingTouchdownErrorAxis;
     t.error(key, "'" + axis.parameter + "' is not a parameter of this campaign (allowed: " + names + ")");
   }
   if (t.has(edges_key)) {

@@ -213,6 +213,15 @@ EpisodeResult run_episode(const RobotAssets& robot, const EpisodeSpec& spec, Epi
     result.end_time = sim.time();
   }
   result.rms_dcm_error = n_e > 0 ? std::sqrt(sum_e2 / static_cast<double>(n_e)) : 0.0;
+  if (spec.swing_disturbance) {
+    // The foot swinging in the single support of step i lands on footstep i + 1.
+    const std::size_t landed = spec.swing_disturbance->force.at.step + 1;
+    for (const TouchdownRecord& td : result.touchdowns) {
+      if (td.footstep != landed) continue;
+      const Eigen::Vector2d heading(std::cos(td.yaw_target), std::sin(td.yaw_target));
+      result.swing_touchdown_error_x = heading.dot((td.p_W_landed - td.p_W_target).head<2>());
+    }
+  }
   return result;
 }
 

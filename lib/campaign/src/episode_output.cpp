@@ -81,6 +81,7 @@ nlohmann::json summary_json(const EpisodeSpec& spec, const EpisodeResult& r) {
   j["max_dcm_error"] = r.max_dcm_error;
   j["rms_dcm_error"] = r.rms_dcm_error;
   j["max_step_adjustment"] = r.max_step_adjustment;
+  if (r.swing_touchdown_error_x) j["swing_touchdown_error_x"] = *r.swing_touchdown_error_x;
   j["touchdown_errors"] = nlohmann::json::array();
   j["touchdowns"] = nlohmann::json::array();
   for (const TouchdownRecord& td : r.touchdowns) {

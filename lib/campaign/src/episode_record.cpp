@@ -13,7 +13,8 @@ namespace {
 
 constexpr std::string_view kMetricColumns =
     "outcome,reason,fall_time,end_time,steps_completed,max_dcm_error,rms_dcm_error,max_step_adjustment,"
-    "max_touchdown_error";
+    "max_touchdown_error,swing_touchdown_error_x";
+constexpr std::size_t kMetricCount = 10;
 
 std::string clean_reason(std::string reason) {
   std::replace_if(reason.begin(), reason.end(), [](char c) { return c == ',' || c == '"' || c == '\n' || c == '\r'; }, ' ');
@@ -66,6 +67,8 @@ EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<d
   double touchdown = 0.0;
   for (const TouchdownRecord& t : result.touchdowns) touchdown = std::max(touchdown, t.error());
   r.max_touchdown_error = finite_or_flag(touchdown, r, "touchdown error");
+  if (result.swing_touchdown_error_x)
+    r.swing_touchdown_error_x = finite_or_flag(*result.swing_touchdown_error_x, r, "swing touchdown error");
   return r;
 }
 
@@ -105,6 +108,7 @@ std::string episodes_csv_row(const CampaignSpec& spec, const EpisodeRecord& r) {
   field(round_trip_text(r.end_time));
   field(std::to_string(r.steps_completed));
   for (double m : {r.max_dcm_error, r.rms_dcm_error, r.max_step_adjustment, r.max_touchdown_error}) field(round_trip_text(m));
+  field(r.swing_touchdown_error_x ? round_trip_text(*r.swing_touchdown_error_x) : std::string());
   row += '\n';
   return row;
 }
@@ -112,8 +116,9 @@ std::string episodes_csv_row(const CampaignSpec& spec, const EpisodeRecord& r) {
 EpisodeRecord parse_episodes_csv_row(const CampaignSpec& spec, std::string_view line, const std::string& where) {
   const std::vector<std::string_view> f = split(line);
   const std::size_t n_params = spec.parameters.size();
-  if (f.size() != 2 + n_params + 9)
-    throw InputError(where + ": expected " + std::to_string(11 + n_params) + " columns, got " + std::to_string(f.size()));
+  if (f.size() != 2 + n_params + kMetricCount)
+    throw InputError(where + ": expected " + std::to_string(2 + n_params + kMetricCount) + " columns, got " +
+                     std::to_string(f.size()));
   EpisodeRecord r;
   r.index = parse_number<std::size_t>(f[0], where, "index");
   const auto strategy = std::find_if(spec.strategies.begin(), spec.strategies.end(),
@@ -145,6 +150,7 @@ EpisodeRecord parse_episodes_csv_row(const CampaignSpec& spec, std::string_view 
   r.rms_dcm_error = parse_number<double>(f[m + 6], where, "rms_dcm_error");
   r.max_step_adjustment = parse_number<double>(f[m + 7], where, "max_step_adjustment");
   r.max_touchdown_error = parse_number<double>(f[m + 8], where, "max_touchdown_error");
+  if (!f[m + 9].empty()) r.swing_touchdown_error_x = parse_number<double>(f[m + 9], where, "swing_touchdown_error_x");
   return r;
 }
 

@@ -77,7 +77,9 @@ RecoveryTable recovery_table(const CampaignSpec& spec, const std::vector<Episode
                      std::vector<std::vector<RecoveryCell>>(table.x_bins.size(), std::vector<RecoveryCell>(table.y_bins.size())));
   table.totals.assign(spec.strategies.size(), RecoveryCell{});
   const auto bin = [&](const TableAxis& axis, const std::vector<Bin>& bins, const EpisodeRecord& r) {
-    return axis.parameter.empty() ? std::size_t{0} : bin_of(bins, r.values.at(column_of(spec, axis)));
+    if (axis.parameter.empty()) return std::size_t{0};
+    if (axis.result) return bin_of(bins, r.swing_touchdown_error_x.value_or(std::numeric_limits<double>::quiet_NaN()));
+    return bin_of(bins, r.values.at(column_of(spec, axis)));
   };
   for (const EpisodeRecord& r : records) {
     const std::size_t i = bin(spec.x, table.x_bins, r), j = bin(spec.y, table.y_bins, r);

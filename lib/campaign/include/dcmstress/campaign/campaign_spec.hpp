@@ -53,11 +53,18 @@ struct Parameter {
   std::string format(double value) const;
 };
 
+/// The result column a table axis may bin by instead of a parameter: the
+/// signed touchdown error of the disturbed swing foot (EpisodeRecord).
+inline constexpr const char* kSwingTouchdownErrorAxis = "swing_touchdown_error_x";
+
 /// The two parameters recovery.csv and the plots bin by, and their bin edges
 /// (empty: one bin per value of a list parameter).
 struct TableAxis {
-  std::string parameter;       ///< a Parameter name; empty: no binning along this axis
+  std::string parameter;       ///< a Parameter name, or kSwingTouchdownErrorAxis; empty: no binning
   std::vector<double> edges;   ///< ascending; bin j is [edges[j], edges[j+1]), the last one closed
+  /// Bins by the result column kSwingTouchdownErrorAxis (edges required);
+  /// episodes without that value (no touchdown) are in no bin, only in the totals.
+  bool result = false;
 };
 
 struct CampaignSpec {

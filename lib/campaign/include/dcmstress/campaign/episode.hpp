@@ -56,6 +56,10 @@ struct EpisodeResult {
   double rms_dcm_error = 0.0;         ///< m, RMS of the same over the walk
   double max_step_adjustment = 0.0;   ///< m, max |dp| after clamping
   std::vector<TouchdownRecord> touchdowns;
+  /// m, with a swing-foot disturbance: where the disturbed foot landed minus
+  /// where it was sent, along the target's heading (< 0: short); none without
+  /// a disturbance or when the robot fell before that touchdown.
+  std::optional<double> swing_touchdown_error_x;
 };
 
 /// Episode-time instants of the spec, for plots and checks.

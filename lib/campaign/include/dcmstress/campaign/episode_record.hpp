@@ -3,7 +3,8 @@
 /// One finished episode of a campaign, and its row of episodes.csv (also the
 /// line of the journal): index, strategy, every parameter, outcome, reason,
 /// fall_time (empty if none), end_time, steps_completed, max_dcm_error,
-/// rms_dcm_error, max_step_adjustment, max_touchdown_error (s, m). Numbers
+/// rms_dcm_error, max_step_adjustment, max_touchdown_error,
+/// swing_touchdown_error_x (empty if none) (s, m). Numbers
 /// are the shortest decimals that read back exactly, so a row parsed and
 /// written again is byte-identical.
 
@@ -31,6 +32,7 @@ struct EpisodeRecord {
   double rms_dcm_error = 0.0;          ///< m
   double max_step_adjustment = 0.0;    ///< m
   double max_touchdown_error = 0.0;    ///< m, over the touchdowns
+  std::optional<double> swing_touchdown_error_x;  ///< m, EpisodeResult::swing_touchdown_error_x
 };
 
 /// The record of an episode's result.
