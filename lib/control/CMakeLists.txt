@@ -12,10 +12,3 @@ add_library(dcmstress_control
 add_library(dcmstress::control ALIAS dcmstress_control)
 target_include_directories(dcmstress_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dcmstress_control PUBLIC dcmstress::dcm dcmstress::model Eigen3::Eigen)
-if(EXISTS ${PROJECT_SOURCE_DIR}/scratch/bringup.cpp)
-  add_executable(bringup ${PROJECT_SOURCE_DIR}/scratch/bringup.cpp)
-  target_link_libraries(bringup PRIVATE dcmstress::control dcmstress::sim)
-
-  add_executable(explore ${PROJECT_SOURCE_DIR}/scratch/explore.cpp)
-  target_link_libraries(explore PRIVATE dcmstress::campaign)
-endif()
