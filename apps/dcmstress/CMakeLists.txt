@@ -8,7 +8,9 @@ add_executable(dcmstress
   cmd_run.cpp
   cmd_merge.cpp
   cmd_check.cpp
+  cmd_max_push.cpp
   campaign_progress.cpp
+  max_push_progress.cpp
   signal_watcher.cpp
 )
 target_compile_definitions(dcmstress PRIVATE DCMSTRESS_VERSION="${PROJECT_VERSION}")

@@ -33,7 +33,9 @@ void add_robot_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 /// `dcmstress merge DIR... --out DIR`: the shards of a campaign joined (cmd_merge.cpp).
 void add_merge_command(CLI::App& app);
-/// `dcmstress check DIR --baseline FILE`: recovery rates against a baseline (cmd_check.cpp).
+/// `dcmstress check DIR --baseline FILE_OR_DIR`: recovery rates and max pushes against a baseline (cmd_check.cpp).
 void add_check_command(CLI::App& app);
+/// `dcmstress max-push CAMPAIGN --out DIR`: the largest recoverable pushes (cmd_max_push.cpp).
+void add_max_push_command(CLI::App& app);
 
 }  // namespace dcmstress::app

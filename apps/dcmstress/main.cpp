@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   dcmstress::app::add_run_command(app);
   dcmstress::app::add_merge_command(app);
   dcmstress::app::add_check_command(app);
+  dcmstress::app::add_max_push_command(app);
 
   try {
     app.parse(argc, argv);

@@ -14,6 +14,12 @@ add_library(dcmstress_campaign STATIC
   src/episode_toml.cpp
   src/footstep_csv.cpp
   src/journal.cpp
+  src/max_push_journal.cpp
+  src/max_push_output.cpp
+  src/max_push_runner.cpp
+  src/max_push_search.cpp
+  src/max_push_spec.cpp
+  src/max_push_toml.cpp
   src/recovery_table.cpp
   src/robot_assets.cpp
   src/robot_config.cpp
@@ -21,6 +27,7 @@ add_library(dcmstress_campaign STATIC
   src/strict_toml_table.cpp
   src/svg_heatmap.cpp
   src/svg_plot.cpp
+  src/svg_polar.cpp
 )
 target_include_directories(dcmstress_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dcmstress_campaign

@@ -1,5 +1,6 @@
 // dcmstress check: a bin regresses only beyond both the tolerance and its
-// own 95 % interval; missing bins fail; JUnit XML counts the failures.
+// own 95 % interval; a max push only beyond its allowed drop; missing bins
+// and rows fail; JUnit XML counts the failures.
 
 #include <catch2/catch.hpp>
 
@@ -31,4 +32,27 @@ TEST_CASE("regressions need a drop beyond the tolerance and the interval", "[che
   const std::string xml = junit_xml(outcomes, "nightly");
   CHECK_THAT(xml, Catch::Matchers::Contains("<testsuite name=\"nightly\" tests=\"4\" failures=\"2\">"));
   CHECK_THAT(xml, Catch::Matchers::Contains("<testcase classname=\"recovery\" name=\"ankle,270,270,10,10\"><failure message=\"rate 0.100"));
+}
+
+TEST_CASE("a max push regresses beyond max(2 x search tolerance, 10 %) or the given drop", "[check]") {
+  const std::vector<PushRow> baseline{{"ankle,180,3,SS,0.05", 20.0, 0.5},   // allowed drop 2 (10 %)
+                                      {"ankle,90,3,SS,0.05", 4.0, 0.5},     // allowed drop 1 (2 x tolerance)
+                                      {"ankle,0,3,SS,0.05", 30.0, 0.5},
+                                      {"ankle,270,3,SS,0.05", 10.0, 0.5}};
+  const std::vector<PushRow> results{{"ankle,180,3,SS,0.05", 18.0, 0.5},    // just within
+                                     {"ankle,90,3,SS,0.05", 2.5, 0.5},      // 1.5 lower: regressed
+                                     {"ankle,0,3,SS,0.05", 40.0, 0.5}};     // better
+  const auto outcomes = check_max_pushes(results, baseline, std::nullopt);
+  REQUIRE(outcomes.size() == 4);
+  CHECK(outcomes[0].passed);
+  CHECK_FALSE(outcomes[1].passed);
+  CHECK(outcomes[2].passed);
+  CHECK_FALSE(outcomes[3].passed);
+  CHECK_THAT(outcomes[1].message, Catch::Matchers::Contains("max recovered 2.5 N s, baseline 4 N s, allowed drop 1 N s"));
+  CHECK_THAT(outcomes[3].message, Catch::Matchers::Contains("missing from the results"));
+  const auto strict = check_max_pushes(results, baseline, 1.0);
+  CHECK_FALSE(strict[0].passed);
+  CHECK_FALSE(strict[1].passed);
+  const std::string xml = junit_xml(outcomes, "nightly");
+  CHECK_THAT(xml, Catch::Matchers::Contains("<testcase classname=\"max_push\" name=\"ankle,90,3,SS,0.05\"><failure message="));
 }

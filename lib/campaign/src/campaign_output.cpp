@@ -24,8 +24,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kOwnFiles{"campaign.toml", "campaign.json", "manifest.json", "journal.csv", "episodes.csv",
-                                         "recovery.csv",  "summary.json",  "report.md"};
+// Those of `run` and of `max-push`: --force replaces either.
+const std::vector<std::string> kOwnFiles{"campaign.toml",        "campaign.json", "manifest.json",        "journal.csv",
+                                         "episodes.csv",         "recovery.csv",  "summary.json",         "report.md",
+                                         "max_push_journal.csv", "max_push.csv",  "max_push_summary.csv", "max_push.svg"};
 
 bool own_file(const fs::path& name) {
   const std::string n = name.filename().string();
@@ -118,8 +120,12 @@ std::string resolved_campaign_json(const CampaignSpec& spec) {
 
 void prepare_output_folder(const fs::path& out, const CampaignSpec& spec, const fs::path& campaign_file,
                            ExistingResults mode) {
+  prepare_output_folder(out, resolved_campaign_json(spec), campaign_file, mode);
+}
+
+void prepare_output_folder(const fs::path& out, const std::string& resolved, const fs::path& campaign_file,
+                           ExistingResults mode) {
   const std::string campaign_toml = read_text_file(campaign_file);
-  const std::string resolved = resolved_campaign_json(spec);
   if (fs::exists(out) && !fs::is_directory(out)) throw InputError("--out " + out.string() + ": exists and is not a folder");
   if (fs::exists(out) && !fs::is_empty(out)) {
     const fs::path identity = out / "campaign.json";

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "campaign_document.hpp"
 #include "dcmstress/campaign/episode_toml.hpp"
 #include "dcmstress/input_error.hpp"
 #include "episode_toml_sections.hpp"
-#include "strict_toml_table.hpp"
 
 namespace dcmstress::campaign {
 namespace {
@@ -108,8 +108,9 @@ Parameter make_parameter(std::string prefix, const char* key, ParameterTarget ta
   return p;
 }
 
-/// The parameters of [push] or [swing_disturbance], in column order.
-void read_perturbation(StrictTomlTable& t, bool swing, std::vector<Parameter>& out) {
+/// The parameters of [push] or [swing_disturbance], in column order (no
+/// impulse for max-push, which searches it).
+void read_perturbation(StrictTomlTable& t, bool swing, CampaignCommand command, std::vector<Parameter>& out) {
   const std::string prefix = swing ? "swing" : "push";
   out.push_back(make_parameter(prefix, "step", ParameterTarget::Step, swing, read_source(t, "step", kStep)));
   if (!swing) {
@@ -132,7 +133,8 @@ void read_perturbation(StrictTomlTable& t, bool swing, std::vector<Parameter>& o
                                  t.has("offset") ? read_source(t, "offset", kOffset) : ParameterSource{std::vector<double>{0.05}}));
   }
   out.push_back(make_parameter(prefix, "direction_deg", ParameterTarget::DirectionDeg, swing, read_source(t, "direction_deg", kDirection)));
-  out.push_back(make_parameter(prefix, "impulse", ParameterTarget::Impulse, swing, read_source(t, "impulse", kImpulse)));
+  if (command == CampaignCommand::Run)
+    out.push_back(make_parameter(prefix, "impulse", ParameterTarget::Impulse, swing, read_source(t, "impulse", kImpulse)));
   out.push_back(make_parameter(prefix, "duration", ParameterTarget::Duration, swing,
                                t.has("duration") ? read_source(t, "duration", kDuration) : ParameterSource{std::vector<double>{0.1}}));
 }
@@ -170,13 +172,36 @@ TableAxis read_axis(StrictTomlTable& t, const char* key, const char* edges_key, 
   return axis;
 }
 
+/// The keys a max-push campaign may not have, and the [push] it needs.
+void reject_max_push_keys(const StrictTomlTable& root) {
+  if (!root.has("push")) root.error("push", "missing: max-push searches the impulse of a [push]");
+  if (root.has("swing_disturbance"))
+    root.error("swing_disturbance", "not supported by max-push (it searches the impulse of the push alone)");
+  if (root.has("samples")) root.error("samples", "not used by max-push (no distributions; the push timings to sample go in [max_push])");
+  if (root.has("table")) root.error("table", "not used by max-push (its results are per strategy, direction and push timing)");
+}
+
+/// Max-push searches at one push timing and duration (the timings to sample
+/// go in [max_push]) over a direction, a list or a grid of them.
+void require_single_timing(const StrictTomlTable& t, const std::vector<Parameter>& parameters) {
+  for (const Parameter& p : parameters) {
+    const std::string key = p.name.substr(p.name.find('.') + 1);
+    if (p.target == ParameterTarget::DirectionDeg) {
+      if (!p.is_list()) t.error(key, "max-push takes a direction, a list or a grid (not a distribution)");
+    } else if (!p.is_list() || p.values().size() != 1) {
+      t.error(key, "max-push takes one value here (the push timings to sample go in [max_push] phase_steps, ss_phases, ds_phases)");
+    }
+  }
+}
+
 }  // namespace
 
-CampaignSpec parse_campaign_spec(const std::string& toml_text, const std::filesystem::path& file) {
-  const toml::table document = parse_toml(toml_text, file);
-  StrictTomlTable root(document, file, "",
-                       {"robot", "strategies", "seed", "samples", "stand_time", "gait", "push", "swing_disturbance",
-                        "termination", "table"});
+CampaignSpec read_campaign_document(const toml::table& document, const std::filesystem::path& file, CampaignCommand command) {
+  StrictTomlTable root(document, file, "", kCampaignKeys);
+  const bool max_push = command == CampaignCommand::MaxPush;
+  if (!max_push && root.has("max_push"))
+    root.error("max_push", "a max-push campaign: search it with `dcmstress max-push` (`dcmstress run` takes push.impulse and no [max_push])");
+  if (max_push) reject_max_push_keys(root);
   CampaignSpec spec;
   EpisodeSpec& base = spec.base;
   if (root.has("robot")) base.robot = root.string("robot");
@@ -188,9 +213,11 @@ CampaignSpec parse_campaign_spec(const std::string& toml_text, const std::filesy
       if (control::strategy_name(s) == name) root.error("strategies", "'" + name + "' is listed twice");
     spec.strategies.push_back(*strategy);
   }
-  const double seed = root.number("seed", 0, 9007199254740991.0, "(integer)");
-  if (seed != std::floor(seed)) root.error("seed", "must be a whole number");
-  spec.seed = static_cast<std::uint64_t>(seed);
+  if (!max_push || root.has("seed")) {
+    const double seed = root.number("seed", 0, 9007199254740991.0, "(integer)");
+    if (seed != std::floor(seed)) root.error("seed", "must be a whole number");
+    spec.seed = static_cast<std::uint64_t>(seed);
+  }
   if (root.has("samples")) {
     const double samples = root.number("samples", 1, 1e6, "(draws)");
     if (samples != std::floor(samples)) root.error("samples", "must be a whole number");
@@ -207,7 +234,10 @@ CampaignSpec parse_campaign_spec(const std::string& toml_text, const std::filesy
     base.push = Push{};
     if (t.has("link")) base.push->link = t.string("link");
     if (t.has("point")) base.push->force.point = t.vector<3>("point", -2.0, 2.0, "m");
-    read_perturbation(t, false, spec.parameters);
+    if (max_push && t.has("impulse"))
+      t.error("impulse", "not used by max-push, which searches the impulse (give its range as [max_push] min and max)");
+    read_perturbation(t, false, command, spec.parameters);
+    if (max_push) require_single_timing(t, spec.parameters);
   }
   if (root.has("swing_disturbance")) {
     StrictTomlTable t = root.table("swing_disturbance", {"point", "step", "offset", "fraction", "direction_deg", "impulse", "duration"});
@@ -216,7 +246,7 @@ CampaignSpec parse_campaign_spec(const std::string& toml_text, const std::filesy
       base.swing_disturbance->at_sole = false;
       base.swing_disturbance->force.point = t.vector<3>("point", -2.0, 2.0, "m");
     }
-    read_perturbation(t, true, spec.parameters);
+    read_perturbation(t, true, command, spec.parameters);
   }
   if (root.has("termination")) read_termination(root.table("termination", kTerminationKeys), base.termination);
 
@@ -225,7 +255,7 @@ CampaignSpec parse_campaign_spec(const std::string& toml_text, const std::filesy
     StrictTomlTable table = root.table("table", {"x", "y", "x_edges", "y_edges"});
     spec.x = read_axis(table, "x", "x_edges", prefix + ".direction_deg", spec.parameters);
     spec.y = read_axis(table, "y", "y_edges", prefix + ".impulse", spec.parameters);
-  } else {
+  } else if (!max_push) {  // max-push has no tables
     spec.x.parameter = prefix + ".direction_deg";
     spec.y.parameter = prefix + ".impulse";
     for (const TableAxis* axis : {&spec.x, &spec.y}) {
@@ -240,6 +270,10 @@ CampaignSpec parse_campaign_spec(const std::string& toml_text, const std::filesy
     if (p.is_list()) episodes *= static_cast<double>(p.values().size());
   if (episodes > kMaxEpisodes) root.error("samples", "the campaign has more than 1e8 episodes");
   return spec;
+}
+
+CampaignSpec parse_campaign_spec(const std::string& toml_text, const std::filesystem::path& file) {
+  return read_campaign_document(parse_toml(toml_text, file), file, CampaignCommand::Run);
 }
 
 CampaignSpec load_campaign_spec(const std::filesystem::path& file) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <system_error>
 
+#include "append_file.hpp"
 #include "dcmstress/input_error.hpp"
 #include "strict_toml_table.hpp"
 
@@ -30,6 +31,8 @@ std::vector<EpisodeRecord> parse_rows(const std::string& text, const std::filesy
   return records;
 }
 
+}  // namespace
+
 void write_all(int fd, const std::string& text, const std::filesystem::path& file) {
   std::size_t written = 0;
   while (written < text.size()) {
@@ -39,8 +42,6 @@ void write_all(int fd, const std::string& text, const std::filesystem::path& fil
     written += static_cast<std::size_t>(n);
   }
 }
-
-}  // namespace
 
 Journal::Journal(std::filesystem::path file, const CampaignSpec& spec) : file_(std::move(file)), spec_(spec) {
   if (std::filesystem::exists(file_)) {

@@ -40,6 +40,12 @@ enum class ExistingResults {
 void prepare_output_folder(const std::filesystem::path& out, const CampaignSpec& spec,
                            const std::filesystem::path& campaign_file, ExistingResults mode);
 
+/// The same for any command's results (`dcmstress max-push`): `resolved` is
+/// the campaign.json that identifies them. --force (Replace) removes the
+/// files of `run` and of `max-push` alike.
+void prepare_output_folder(const std::filesystem::path& out, const std::string& resolved,
+                           const std::filesystem::path& campaign_file, ExistingResults mode);
+
 struct RunInfo {
   std::string command;         ///< the command line
   std::string started, ended;  ///< UTC, ISO 8601

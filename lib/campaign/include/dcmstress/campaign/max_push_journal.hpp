@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// The journal of a max-push run (max_push_journal.csv in the output
+/// folder): the header "search,impulse,outcome,reason", then one row per
+/// finished episode in completion order, each written with one write(2), so
+/// a kill -9 or Ctrl-C loses at most the running episodes (a torn last line
+/// is dropped when the journal is opened again). Searches are deterministic,
+/// so a resumed search replays its journalled trials and runs only the rest.
+
+#include <cstddef>
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "dcmstress/campaign/episode.hpp"
+
+namespace dcmstress::campaign {
+
+/// One episode of a search.
+struct TrialRecord {
+  std::size_t search = 0;   ///< search index (max_push_spec.hpp)
+  double impulse = 0.0;     ///< N s
+  Outcome outcome = Outcome::Error;
+  std::string reason;       ///< without commas, quotes or line breaks
+};
+
+class MaxPushJournal {
+ public:
+  /// Opens `file` for appending, creating it with the header if missing, and
+  /// reads the rows already in it.
+  /// @throws dcmstress::InputError if a row is not a journal row of `searches` searches.
+  MaxPushJournal(std::filesystem::path file, std::size_t searches);
+  ~MaxPushJournal();
+  MaxPushJournal(const MaxPushJournal&) = delete;
+  MaxPushJournal& operator=(const MaxPushJournal&) = delete;
+
+  /// Appends a record (thread-safe; its reason cleaned); on disk when this returns.
+  void append(TrialRecord record);
+
+  /// The records read when the journal was opened.
+  const std::vector<TrialRecord>& previous() const { return previous_; }
+
+ private:
+  std::filesystem::path file_;
+  int fd_ = -1;
+  std::mutex mutex_;
+  std::vector<TrialRecord> previous_;
+};
+
+}  // namespace dcmstress::campaign

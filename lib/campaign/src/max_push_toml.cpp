@@ -1,0 +1,69 @@
+#include "dcmstress/campaign/max_push_toml.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "campaign_document.hpp"
+#include "strict_toml_table.hpp"
+
+namespace dcmstress::campaign {
+namespace {
+
+constexpr double kMaxImpulse = 1e4;     // N s
+constexpr double kMaxPhases = 1000;     // instants of a phase
+constexpr double kMaxSearches = 1e6;
+
+std::size_t whole_number(StrictTomlTable& t, const char* key, double upper, const char* unit) {
+  const double v = t.number(key, 0, upper, unit);
+  if (v != std::floor(v)) t.error(key, "must be a whole number");
+  return static_cast<std::size_t>(v);
+}
+
+void read_max_push(StrictTomlTable t, MaxPushSpec& spec) {
+  ImpulseRange& r = spec.range;
+  if (t.has("min")) r.min = t.number("min", 0.0, kMaxImpulse, "N s", true);
+  if (t.has("max")) r.max = t.number("max", 0.0, kMaxImpulse, "N s", true);
+  if (r.max <= r.min) t.error(t.has("max") ? "max" : "min", "the range needs min < max (defaults: min 1, max 65 N s)");
+  if (t.has("tolerance")) r.tolerance = t.number("tolerance", 0.0, kMaxImpulse, "N s", true);
+  if (r.tolerance >= r.max - r.min) t.error("tolerance", "must be less than max - min");
+  if (t.has("ss_phases")) spec.ss_phases = whole_number(t, "ss_phases", kMaxPhases, "(instants of the single support)");
+  if (t.has("ds_phases")) spec.ds_phases = whole_number(t, "ds_phases", kMaxPhases, "(instants of the double support)");
+  if (t.has("phase_steps")) {
+    if (!spec.samples_phases()) t.error("phase_steps", "sampled only with ss_phases or ds_phases > 0");
+    const std::vector<double> steps = t.type("phase_steps") == toml::node_type::array
+                                          ? t.numbers("phase_steps", 1, 0, 10000, "(step index)")
+                                          : std::vector<double>{t.number("phase_steps", 0, 10000, "(step index)")};
+    spec.phase_steps.clear();
+    for (double s : steps) {
+      if (s != std::floor(s)) t.error("phase_steps", "expected whole numbers (step indices)");
+      if (std::find(spec.phase_steps.begin(), spec.phase_steps.end(), static_cast<std::size_t>(s)) != spec.phase_steps.end())
+        t.error("phase_steps", "step " + std::to_string(static_cast<std::size_t>(s)) + " is listed twice");
+      spec.phase_steps.push_back(static_cast<std::size_t>(s));
+    }
+  }
+}
+
+}  // namespace
+
+MaxPushSpec parse_max_push_spec(const std::string& toml_text, const std::filesystem::path& file) {
+  const toml::table document = parse_toml(toml_text, file);
+  MaxPushSpec spec;
+  spec.campaign = read_campaign_document(document, file, CampaignCommand::MaxPush);
+  for (const Parameter& p : spec.campaign.parameters) {
+    if (p.target == ParameterTarget::DirectionDeg) spec.directions = p.values();
+    if (p.target == ParameterTarget::Step) spec.phase_steps = {static_cast<std::size_t>(p.values().front())};
+  }
+  StrictTomlTable root(document, file, "", kCampaignKeys);
+  if (root.has("max_push"))
+    read_max_push(root.table("max_push", {"min", "max", "tolerance", "phase_steps", "ss_phases", "ds_phases"}), spec);
+  plan_timings(spec);
+  if (static_cast<double>(search_count(spec)) > kMaxSearches)
+    root.error("max_push", "more than 1e6 searches (strategies x directions x push timings)");
+  return spec;
+}
+
+MaxPushSpec load_max_push_spec(const std::filesystem::path& file) {
+  return parse_max_push_spec(read_text_file(file), file);
+}
+
+}  // namespace dcmstress::campaign
