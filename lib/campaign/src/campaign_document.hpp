@@ -6,6 +6,7 @@
 /// reads [max_push]).
 
 #include <filesystem>
+#include <functional>
 
 #include <toml++/toml.h>
 
@@ -16,13 +17,12 @@ namespace dcmstress::campaign {
 
 enum class CampaignCommand { Run, MaxPush };
 
-/// The top-level keys of a campaign file.
-inline const StrictTomlTable::Keys kCampaignKeys = {"robot",        "strategies", "seed",  "samples",
-                                                    "stand_time",   "gait",       "push",  "swing_disturbance",
-                                                    "termination",  "table",      "max_push"};
+/// Reads the top-level table of a campaign file besides the campaign (max-push: [max_push]).
+using CampaignExtras = std::function<void(StrictTomlTable& root)>;
 
-/// The campaign of a parsed file.
+/// The campaign of a parsed file; `extras` (if any) is called last with its top-level table.
 /// @throws dcmstress::InputError naming the file, the line and the key.
-CampaignSpec read_campaign_document(const toml::table& document, const std::filesystem::path& file, CampaignCommand command);
+CampaignSpec read_campaign_document(const toml::table& document, const std::filesystem::path& file, CampaignCommand command,
+                                    const CampaignExtras& extras = {});
 
 }  // namespace dcmstress::campaign

@@ -196,8 +196,11 @@ void require_single_timing(const StrictTomlTable& t, const std::vector<Parameter
 
 }  // namespace
 
-CampaignSpec read_campaign_document(const toml::table& document, const std::filesystem::path& file, CampaignCommand command) {
-  StrictTomlTable root(document, file, "", kCampaignKeys);
+CampaignSpec read_campaign_document(const toml::table& document, const std::filesystem::path& file, CampaignCommand command,
+                                    const CampaignExtras& extras) {
+  StrictTomlTable root(document, file, "",
+                       {"robot", "strategies", "seed", "samples", "stand_time", "gait", "push", "swing_disturbance",
+                        "termination", "table", "max_push"});
   const bool max_push = command == CampaignCommand::MaxPush;
   if (!max_push && root.has("max_push"))
     root.error("max_push", "a max-push campaign: search it with `dcmstress max-push` (`dcmstress run` takes push.impulse and no [max_push])");
@@ -269,6 +272,7 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
   for (const Parameter& p : spec.parameters)
     if (p.is_list()) episodes *= static_cast<double>(p.values().size());
   if (episodes > kMaxEpisodes) root.error("samples", "the campaign has more than 1e8 episodes");
+  if (extras) extras(root);
   return spec;
 }
 

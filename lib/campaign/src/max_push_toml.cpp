@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "campaign_document.hpp"
+#include "dcmstress/input_error.hpp"
 #include "strict_toml_table.hpp"
 
 namespace dcmstress::campaign {
@@ -33,7 +34,6 @@ void read_max_push(StrictTomlTable t, MaxPushSpec& spec) {
     const std::vector<double> steps = t.type("phase_steps") == toml::node_type::array
                                           ? t.numbers("phase_steps", 1, 0, 10000, "(step index)")
                                           : std::vector<double>{t.number("phase_steps", 0, 10000, "(step index)")};
-    spec.phase_steps.clear();
     for (double s : steps) {
       if (s != std::floor(s)) t.error("phase_steps", "expected whole numbers (step indices)");
       if (std::find(spec.phase_steps.begin(), spec.phase_steps.end(), static_cast<std::size_t>(s)) != spec.phase_steps.end())
@@ -46,19 +46,20 @@ void read_max_push(StrictTomlTable t, MaxPushSpec& spec) {
 }  // namespace
 
 MaxPushSpec parse_max_push_spec(const std::string& toml_text, const std::filesystem::path& file) {
-  const toml::table document = parse_toml(toml_text, file);
   MaxPushSpec spec;
-  spec.campaign = read_campaign_document(document, file, CampaignCommand::MaxPush);
+  const auto read = [&spec](StrictTomlTable& root) {
+    if (root.has("max_push"))
+      read_max_push(root.table("max_push", {"min", "max", "tolerance", "phase_steps", "ss_phases", "ds_phases"}), spec);
+  };
+  spec.campaign = read_campaign_document(parse_toml(toml_text, file), file, CampaignCommand::MaxPush, read);
   for (const Parameter& p : spec.campaign.parameters) {
     if (p.target == ParameterTarget::DirectionDeg) spec.directions = p.values();
-    if (p.target == ParameterTarget::Step) spec.phase_steps = {static_cast<std::size_t>(p.values().front())};
+    if (p.target == ParameterTarget::Step && spec.phase_steps.empty())
+      spec.phase_steps = {static_cast<std::size_t>(p.values().front())};
   }
-  StrictTomlTable root(document, file, "", kCampaignKeys);
-  if (root.has("max_push"))
-    read_max_push(root.table("max_push", {"min", "max", "tolerance", "phase_steps", "ss_phases", "ds_phases"}), spec);
   plan_timings(spec);
   if (static_cast<double>(search_count(spec)) > kMaxSearches)
-    root.error("max_push", "more than 1e6 searches (strategies x directions x push timings)");
+    throw InputError(file.string() + ": max_push: more than 1e6 searches (strategies x directions x push timings)");
   return spec;
 }
 
