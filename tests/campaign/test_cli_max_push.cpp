@@ -28,7 +28,7 @@ namespace {
 
 const std::string kSearch =
     "stand_time = 0.5\nstrategies = [\"ankle\", \"ankle+stepping\"]\n[gait]\nsteps = 3\n[push]\nstep = 1\ndirection_deg = [90, 180]\n"
-    "[termination]\nsettle_time = 0.3\n[max_push]\nmin = 4\nmax = 36\ntolerance = 8\nss_phases = 1\n";
+    "[termination]\nsettle_time = 0.3\n[max_push]\nmin = 4\nmax = 36\ntolerance = 16\nss_phases = 1\n";
 
 const char* const kResultFiles[] = {"max_push.csv", "max_push_summary.csv", "report.md", "max_push.svg"};
 

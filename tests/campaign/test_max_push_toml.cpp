@@ -69,8 +69,8 @@ TEST_CASE("[max_push] sets the range and samples the phases of the given steps",
   CHECK(spec.timings[1].at.step == 2);
   CHECK(spec.timings[1].at.offset == Approx(0.05));
   CHECK(spec.timings[6].at.support == dcmstress::dcm::Support::Double);
-  CHECK(spec.timings[6].at.offset == Approx(0.025));
-  CHECK(spec.timings[7].at.offset == Approx(0.075));
+  CHECK(spec.timings[6].at.offset == 0.025);  // rounded to 1 ns: exact decimals in max_push.csv
+  CHECK(spec.timings[7].at.offset == 0.075);
   CHECK(search_count(spec) == 2 * 12 * 14);
   CHECK_THAT(resolved_max_push_json(spec), Contains("\"ss_phases\": 5"));
 

@@ -90,8 +90,9 @@ std::string csv_rows(const MaxPushSpec& spec, const std::vector<SearchRow>& rows
 
 PolarPlot polar_plot(const MaxPushSpec& spec, const std::vector<SearchRow>& rows) {
   PolarPlot plot;
-  plot.title = "Largest recoverable push, " + timing_text(spec.timings.front().at) + ", " +
-               round_trip_text(spec.campaign.base.push->force.duration) + " s on " + spec.campaign.base.push->link;
+  plot.title = "Largest recoverable push on " + spec.campaign.base.push->link + " (" +
+               round_trip_text(spec.campaign.base.push->force.duration) + " s), " + timing_text(spec.timings.front().at) +
+               (spec.samples_phases() ? " and " + std::to_string(spec.timings.size() - 1) + " more timings" : "");
   plot.radius_label = "impulse [N s] (the largest recovered, robot heading up)";
   plot.compass = {"forward", "left", "backward", "right"};
   for (std::size_t s = 0; s < spec.campaign.strategies.size(); ++s) {

@@ -45,7 +45,9 @@ void plan_timings(MaxPushSpec& spec) {
   spec.timings = {PushTiming{own, true, !spec.samples_phases()}};
   const auto add = [&](std::size_t step, dcm::Support support, std::size_t count, double duration) {
     for (std::size_t k = 0; k < count; ++k) {
-      const PhaseTime at{step, support, duration * static_cast<double>(2 * k + 1) / static_cast<double>(2 * count)};
+      // Rounded to 1 ns, so that e.g. 0.075 s is written as such.
+      const double offset = std::round(duration * static_cast<double>(2 * k + 1) / static_cast<double>(2 * count) * 1e9) / 1e9;
+      const PhaseTime at{step, support, offset};
       if (same_instant(at, own)) spec.timings.front().sampled = true;
       else spec.timings.push_back(PushTiming{at, false, true});
     }

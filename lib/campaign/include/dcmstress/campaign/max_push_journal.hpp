@@ -3,8 +3,8 @@
 /// The journal of a max-push run (max_push_journal.csv in the output
 /// folder): the header "search,impulse,outcome,reason", then one row per
 /// finished episode in completion order, each written with one write(2), so
-/// a kill -9 or Ctrl-C loses at most the running episodes (a torn last line
-/// is dropped when the journal is opened again). Searches are deterministic,
+/// a kill -9 loses at most the running episodes (a torn last line is
+/// dropped when the journal is opened again). Searches are deterministic,
 /// so a resumed search replays its journalled trials and runs only the rest.
 
 #include <cstddef>

@@ -12,7 +12,7 @@
 /// Timing 0 is the campaign's own ([push] step, phase, offset or fraction);
 /// then the sample: for each of `phase_steps`, `ss_phases` instants of the
 /// single support at fractions (k + 0.5) / ss_phases of it, then `ds_phases`
-/// of the double support likewise. A sampled instant equal to the campaign's
+/// of the double support likewise (offsets rounded to 1 ns). A sampled instant equal to the campaign's
 /// timing is not searched twice: timing 0 is then also of the sample.
 
 #include <cstddef>
