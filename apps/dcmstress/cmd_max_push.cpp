@@ -5,6 +5,8 @@
 /// journalled; max_push.csv, the summary, report.md and the polar plot in
 /// --out, the tables printed at the end.
 
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
