@@ -8,7 +8,9 @@ add_executable(dcmstress
   cmd_run.cpp
   cmd_merge.cpp
   cmd_check.cpp
+  cmd_max_push.cpp
   campaign_progress.cpp
+  max_push_progress.cpp
   mpi_launch.cpp
   signal_watcher.cpp
 )
