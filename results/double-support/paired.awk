@@ -4,7 +4,10 @@
 #
 #   awk -v A=ankle+stepping -v B=ankle+stepping-ss -f paired.awk episodes.csv episodes.csv
 #
-# (the file twice: the first pass counts the strategies). Per push direction
+# (the file twice: the first pass counts the strategies). Options:
+# -v SECTOR=45 groups continuous directions into sectors of that width
+# centred on 0, 45, ... deg; -v PHASE=SS (or DS) keeps only pushes in that
+# phase. Per push direction
 # and in total: pairs, both recovered, only A, only B, both fell, the rates of
 # A and B, their difference A - B with Newcombe's 95 % interval for paired
 # proportions (method 10: from the two Wilson intervals and the correlation
@@ -21,7 +24,10 @@ pass == 1 { if (!($col["strategy"] in seen)) { seen[$col["strategy"]] = 1; k++ }
   c = int($col["index"] / k)
   s = $col["strategy"]
   if (s != A && s != B) next
-  dir[c] = $col["push.direction_deg"]
+  if (PHASE != "" && $col["push.phase"] != PHASE) next
+  d = $col["push.direction_deg"] + 0
+  if (SECTOR > 0) { d = int((d + SECTOR / 2 + 720) / SECTOR) * SECTOR; d = d % 360 }
+  dir[c] = d
   out[c, s] = $col["outcome"]
 }
 function wilson_low(x, n,   p, m, h) { p = x / n; m = (p + z*z/(2*n)) / (1 + z*z/n); h = z / (1 + z*z/n) * sqrt(p*(1-p)/n + z*z/(4*n*n)); return m - h }
