@@ -15,6 +15,7 @@ add_library(dcmstress_campaign STATIC
   src/episode_toml.cpp
   src/footstep_csv.cpp
   src/journal.cpp
+  src/manifest_json.cpp
   src/max_push_journal.cpp
   src/max_push_output.cpp
   src/max_push_runner.cpp

@@ -1,7 +1,5 @@
 #include "dcmstress/campaign/campaign_output.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,13 +8,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dcmstress/campaign/build_info.hpp"
 #include "dcmstress/campaign/campaign_plan.hpp"
 #include "dcmstress/campaign/episode_output.hpp"
 #include "dcmstress/campaign/recovery_table.hpp"
 #include "dcmstress/campaign/svg_plot.hpp"
 #include "dcmstress/control/strategy.hpp"
 #include "dcmstress/input_error.hpp"
+#include "manifest_json.hpp"
 #include "strict_toml_table.hpp"
 
 namespace dcmstress::campaign {
@@ -157,29 +155,19 @@ std::string utc_now() {
 }
 
 void write_manifest(const fs::path& out, const CampaignSpec& spec, const RunInfo& info) {
-  const BuildInfo build = build_info();
-  char host[256] = {};
-  ::gethostname(host, sizeof host - 1);
-  nlohmann::json j{{"tool", "dcmstress"},
-                   {"version", build.version},
-                   {"git_commit", build.git_commit},
-                   {"build_type", build.build_type},
-                   {"cxx_flags", build.cxx_flags},
-                   {"compiler", build.compiler},
-                   {"bullet_version", build.bullet_version},
-                   {"seed", spec.seed},
-                   {"host", host},
-                   {"command", info.command},
-                   {"started", info.started},
-                   {"ended", info.ended},
-                   {"threads", info.threads},
-                   {"ranks", info.ranks},
-                   {"shard", std::to_string(info.shard.index) + "/" + std::to_string(info.shard.count)},
-                   {"episodes_in_campaign", episode_count(spec)},
-                   {"episodes_in_shard", info.report.total},
-                   {"episodes_done", info.report.done},
-                   {"episodes_run_now", info.report.ran},
-                   {"interrupted", info.interrupted}};
+  nlohmann::json j = build_manifest("dcmstress");
+  j.update({{"seed", spec.seed},
+            {"command", info.command},
+            {"started", info.started},
+            {"ended", info.ended},
+            {"threads", info.threads},
+            {"ranks", info.ranks},
+            {"shard", std::to_string(info.shard.index) + "/" + std::to_string(info.shard.count)},
+            {"episodes_in_campaign", episode_count(spec)},
+            {"episodes_in_shard", info.report.total},
+            {"episodes_done", info.report.done},
+            {"episodes_run_now", info.report.ran},
+            {"interrupted", info.interrupted}});
   write_file_atomically(out / "manifest.json", j.dump(2) + "\n");
 }
 

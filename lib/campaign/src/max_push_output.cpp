@@ -1,17 +1,15 @@
 #include "dcmstress/campaign/max_push_output.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 
 #include <nlohmann/json.hpp>
 
-#include "dcmstress/campaign/build_info.hpp"
 #include "dcmstress/campaign/campaign_output.hpp"
 #include "dcmstress/campaign/campaign_plan.hpp"
 #include "dcmstress/campaign/episode_output.hpp"
 #include "dcmstress/campaign/svg_plot.hpp"
 #include "dcmstress/control/strategy.hpp"
+#include "manifest_json.hpp"
 
 namespace dcmstress::campaign {
 namespace {
@@ -148,25 +146,15 @@ std::string resolved_max_push_json(const MaxPushSpec& spec) {
 }
 
 void write_max_push_manifest(const fs::path& out, const MaxPushSpec& spec, const MaxPushRunInfo& info) {
-  const BuildInfo build = build_info();
-  char host[256] = {};
-  ::gethostname(host, sizeof host - 1);
-  const nlohmann::json j{{"tool", "dcmstress max-push"},
-                         {"version", build.version},
-                         {"git_commit", build.git_commit},
-                         {"build_type", build.build_type},
-                         {"cxx_flags", build.cxx_flags},
-                         {"compiler", build.compiler},
-                         {"bullet_version", build.bullet_version},
-                         {"host", host},
-                         {"command", info.command},
-                         {"started", info.started},
-                         {"ended", info.ended},
-                         {"threads", info.threads},
-                         {"searches", search_count(spec)},
-                         {"searches_done", info.searches_done},
-                         {"episodes_run_now", info.episodes_run},
-                         {"interrupted", info.interrupted}};
+  nlohmann::json j = build_manifest("dcmstress max-push");
+  j.update({{"command", info.command},
+            {"started", info.started},
+            {"ended", info.ended},
+            {"threads", info.threads},
+            {"searches", search_count(spec)},
+            {"searches_done", info.searches_done},
+            {"episodes_run_now", info.episodes_run},
+            {"interrupted", info.interrupted}});
   write_file_atomically(out / "manifest.json", j.dump(2) + "\n");
 }
 
