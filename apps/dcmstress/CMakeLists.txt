@@ -21,7 +21,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(dcmstress PRIVATE Threads::Threads)
 
 # The MPI executor of `run` (mpi_run.hpp): the only code that sees MPI, linked
-# into the app alone; without MPI a stub says that this build has none.
+# into the app alone; without MPI, mpi_run_unavailable.cpp tells the user this build has none.
 if(MPI_CXX_FOUND)
   add_library(dcmstress_mpi STATIC mpi_run.cpp mpi_coordinator.cpp mpi_worker.cpp)
   target_link_libraries(dcmstress_mpi PRIVATE MPI::MPI_CXX)
