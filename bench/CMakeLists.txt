@@ -6,5 +6,5 @@ target_compile_definitions(bench_model PRIVATE DCMSTRESS_SOURCE_DIR="${PROJECT_S
 dcmstress_bench(bench_sim SOURCES bench_sim.cpp LIBS dcmstress::sim dcmstress::model)
 target_include_directories(bench_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim)
 target_compile_definitions(bench_sim PRIVATE DCMSTRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-dcmstress_bench(bench_control_tick SOURCES bench_control_tick.cpp LIBS dcmstress::campaign)
+dcmstress_bench(bench_control_tick SOURCES bench_control_tick.cpp LIBS dcmstress::episode)
 target_compile_definitions(bench_control_tick PRIVATE DCMSTRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

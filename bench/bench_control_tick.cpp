@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "dcmstress/campaign/episode.hpp"
-#include "dcmstress/campaign/robot_assets.hpp"
+#include "dcmstress/episode/run_episode.hpp"
+#include "dcmstress/robot/robot_assets.hpp"
 #include "dcmstress/control/walking_controller.hpp"
 
 namespace {
@@ -22,24 +22,24 @@ struct Recorded {
 };
 
 /// Records the measured states of a 4-step walk.
-class StateRecorder : public campaign::EpisodeObserver {
+class StateRecorder : public episode::EpisodeObserver {
  public:
-  void on_tick(const campaign::TickRecord& r) override {
+  void on_tick(const episode::TickRecord& r) override {
     states.push_back({r.control->t, r.state->q, r.state->v, {r.state->feet[0].f_W.z(), r.state->feet[1].f_W.z()}});
   }
   std::vector<Recorded> states;
 };
 
 void BM_ControllerTick(benchmark::State& state) {
-  const campaign::RobotAssets robot = campaign::load_robot_assets(DCMSTRESS_SOURCE_DIR "/robots/toro");
-  campaign::EpisodeSpec spec;
+  const robot::RobotAssets robot = robot::load_robot_assets(DCMSTRESS_SOURCE_DIR "/robots/toro");
+  episode::EpisodeSpec spec;
   spec.gait.steps = 4;
   StateRecorder recorder;
-  campaign::run_episode(robot, spec, &recorder);
+  episode::run_episode(robot, spec, &recorder);
 
   const control::ControllerConfig config =
-      campaign::controller_config(robot.config, spec.t_ss, spec.t_ds, spec.strategy);
-  const dcm::FootstepPlan plan = campaign::episode_plan(robot, spec);
+      robot::controller_config(robot.config, spec.t_ss, spec.t_ds, spec.strategy);
+  const dcm::FootstepPlan plan = episode::episode_plan(robot, spec);
   std::size_t k = 0;
   std::unique_ptr<control::WalkingController> controller;
   for (auto _ : state) {

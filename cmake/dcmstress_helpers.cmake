@@ -12,6 +12,16 @@ function(dcmstress_test name)
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+# dcmstress_cli_test(NAME SOURCES...): a test that runs the built dcmstress
+# binary on real inputs (label campaign: whole small campaigns, seconds to a minute).
+function(dcmstress_cli_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  dcmstress_test(${name} SOURCES ${ARG_SOURCES} LABELS campaign)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/apps ${PROJECT_SOURCE_DIR}/tests/campaign)
+  target_compile_definitions(${name} PRIVATE DCMSTRESS_EXE="$<TARGET_FILE:dcmstress>")
+  add_dependencies(${name} dcmstress)
+endfunction()
+
 # dcmstress_bench(NAME SOURCES... LIBS ...): a Google Benchmark binary.
 function(dcmstress_bench name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})

@@ -2,8 +2,6 @@
 /// `dcmstress episode`: one episode of TORO (or another robot folder) in
 /// Bullet, from an episode file and/or flags, with its outputs in --out.
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -11,10 +9,8 @@
 #include <string>
 
 #include "commands.hpp"
-#include "dcmstress/campaign/episode.hpp"
-#include "dcmstress/campaign/episode_output.hpp"
-#include "dcmstress/campaign/episode_toml.hpp"
-#include "dcmstress/campaign/robot_assets.hpp"
+#include "dcmstress/episode/episode_command.hpp"
+#include "dcmstress/episode/episode_toml.hpp"
 #include "dcmstress/input_error.hpp"
 
 namespace dcmstress::app {
@@ -35,7 +31,7 @@ struct EpisodeOptions {
   bool no_stumble = false;
   std::optional<int> steps;
   std::optional<double> step_length, step_lateral, step_width, turn_deg, t_ss, t_ds, stand_time, settle_time;
-  bool early_judgement = false;
+  bool early_judgement = false, quiet = false;
   std::optional<std::string> push_link;
   PerturbationFlags push, swing;
 };
@@ -51,7 +47,7 @@ void add_perturbation_flags(CLI::App* cmd, const std::string& prefix, Perturbati
   cmd->add_option("--" + prefix + "-offset", f.offset, what + " timing: s into the phase (default 0.05)");
 }
 
-void apply(const PerturbationFlags& f, campaign::Perturbation& p, const char* flag_prefix) {
+void apply(const PerturbationFlags& f, episode::Perturbation& p, const char* flag_prefix) {
   if (f.direction_deg) p.direction_deg = *f.direction_deg;
   if (f.duration) p.duration = *f.duration;
   if (f.impulse && f.force) throw InputError(std::string("--") + flag_prefix + "-impulse and --" + flag_prefix + "-force: give one of them");
@@ -59,11 +55,11 @@ void apply(const PerturbationFlags& f, campaign::Perturbation& p, const char* fl
   if (f.force) p.impulse = *f.force * p.duration;
   if (f.step) p.at.step = *f.step;
   if (f.offset) p.at.offset = *f.offset;
-  if (f.phase) p.at.support = campaign::parse_support(*f.phase, "--push-phase");
+  if (f.phase) p.at.support = episode::parse_support(*f.phase, "--push-phase");
 }
 
-campaign::EpisodeSpec build_spec(const EpisodeOptions& o) {
-  campaign::EpisodeSpec spec = o.file.empty() ? campaign::EpisodeSpec{} : campaign::load_episode_spec(o.file);
+episode::EpisodeSpec build_spec(const EpisodeOptions& o) {
+  episode::EpisodeSpec spec = o.file.empty() ? episode::EpisodeSpec{} : episode::load_episode_spec(o.file);
   if (o.robot) spec.robot = *o.robot;
   if (o.strategy) {
     const auto stepping = control::stepping_from_name(*o.strategy);
@@ -82,12 +78,12 @@ campaign::EpisodeSpec build_spec(const EpisodeOptions& o) {
   if (o.settle_time) spec.termination.settle_time = *o.settle_time;
   if (o.early_judgement) spec.termination.walk_to_end = false;
   if (o.push.any() || o.push_link) {
-    if (!spec.push) spec.push = campaign::Push{};
+    if (!spec.push) spec.push = episode::Push{};
     if (o.push_link) spec.push->link = *o.push_link;
     apply(o.push, spec.push->force, "push");
   }
   if (o.swing.any()) {
-    if (!spec.swing_disturbance) spec.swing_disturbance = campaign::SwingDisturbance{};
+    if (!spec.swing_disturbance) spec.swing_disturbance = episode::SwingDisturbance{};
     apply(o.swing, spec.swing_disturbance->force, "swing");
   }
   if (spec.gait.steps < 1) throw InputError("--steps: must be at least 1");
@@ -95,54 +91,16 @@ campaign::EpisodeSpec build_spec(const EpisodeOptions& o) {
   return spec;
 }
 
-/// A progress line on a terminal for episodes longer than a few seconds.
-class Progress : public campaign::EpisodeObserver {
- public:
-  explicit Progress(campaign::EpisodeRecorder& recorder) : recorder_(recorder), tty_(isatty(STDERR_FILENO)) {}
-  void on_start(const campaign::EpisodeTimeline& timeline) override {
-    recorder_.on_start(timeline);
-    total_ = timeline.walk_end;
-  }
-  void on_tick(const campaign::TickRecord& r) override {
-    recorder_.on_tick(r);
-    if (tty_ && total_ > 3.0 && r.t >= next_) {
-      std::fprintf(stderr, "\rdcmstress episode: %5.1f s simulated (walk ends at %.1f s)", r.t, total_);
-      next_ = r.t + 0.5;
-      shown_ = true;
-    }
-  }
-  ~Progress() override {
-    if (shown_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  campaign::EpisodeRecorder& recorder_;
-  bool tty_;
-  bool shown_ = false;
-  double total_ = 0.0, next_ = 0.0;
-};
-
 void run(const EpisodeOptions& options) {
-  const campaign::EpisodeSpec spec = build_spec(options);
-  const campaign::RobotAssets robot = campaign::load_robot_assets(spec.robot);
-  campaign::EpisodeRecorder recorder;
-  campaign::EpisodeResult result;
-  {
-    Progress progress(recorder);
-    result = campaign::run_episode(robot, spec, &progress);
-  }
-  campaign::write_episode_outputs(options.out, spec, result, recorder);
-  std::cout << campaign::to_string(result.outcome) << " (" << result.reason << "): " << result.steps_completed
-            << " steps, max DCM error " << result.max_dcm_error << " m, max step adjustment "
-            << result.max_step_adjustment << " m; outputs in " << options.out << "\n";
+  episode::episode_command(build_spec(options), options.out, options.quiet, std::cout);
 }
 
 }  // namespace
 
 void add_episode_command(CLI::App& app) {
   auto options = std::make_shared<EpisodeOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "episode",
+  CLI::App* cmd = add_command(
+      app, "episode", "Run one episode in Bullet and write its time series, summary and DCM figure",
       "Run one episode in Bullet: the robot stands, walks the gait under the strategy, optionally pushed and/or\n"
       "disturbed on the swing foot. Writes timeseries.csv, summary.json and dcm.svg into --out.\n"
       "Flags override the values of the episode file (see campaigns/episode-example.toml for its schema).");
@@ -165,6 +123,7 @@ void add_episode_command(CLI::App& app) {
   cmd->add_option("--push-link", options->push_link, "link pushed (default torso)");
   add_perturbation_flags(cmd, "push", options->push, "push");
   add_perturbation_flags(cmd, "swing", options->swing, "swing-foot disturbance (in a single support)");
+  cmd->add_flag("-q,--quiet", options->quiet, "no progress on stderr");
   cmd->callback([options] { run(*options); });
 }
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "dcmstress/campaign/footstep_csv.hpp"
+#include "dcmstress/episode/footstep_csv.hpp"
 #include "dcmstress/dcm/reference_generator.hpp"
 #include "dcmstress/input_error.hpp"
 #include "gait_options.hpp"
@@ -28,7 +28,7 @@ struct PlanOptions {
 void run_plan(const PlanOptions& options) {
   const dcm::Timing timing = checked_timing(options.gait);
   require_positive("--dt", options.dt, "s");
-  const dcm::FootstepPlan plan = campaign::read_footstep_csv(options.gait.footsteps);
+  const dcm::FootstepPlan plan = episode::read_footstep_csv(options.gait.footsteps);
   dcm::ReferenceGenerator generator(timing, plan.size());
   generator.update(plan);
 
@@ -55,8 +55,8 @@ void run_plan(const PlanOptions& options) {
 
 void add_plan_command(CLI::App& app) {
   auto options = std::make_shared<PlanOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "plan",
+  CLI::App* cmd = add_command(
+      app, "plan", "Print the planned DCM and VRP reference of a footstep file as CSV",
       "Print the planned DCM and VRP reference of a footstep file as CSV "
       "(t,phase,step,xi_x,xi_y,xi_z,v_x,v_y,v_z), from t = 0 to the start of the rest. "
       "Step 0 is the initial double support; step i >= 1 is the single support on footstep i "

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "dcmstress/campaign/footstep_csv.hpp"
+#include "dcmstress/episode/footstep_csv.hpp"
 #include "dcmstress/dcm/phase.hpp"
 #include "dcmstress/dcm/step_adjuster.hpp"
 #include "dcmstress/input_error.hpp"
@@ -71,7 +71,7 @@ void run_step_adjust(const StepAdjustOptions& options) {
   require_positive("--step-box DX", box.x(), "m");
   require_positive("--step-box DY", box.y(), "m");
   require_positive("--min-foot-distance", options.min_foot_distance, "m");
-  const dcm::FootstepPlan plan = campaign::read_footstep_csv(options.gait.footsteps);
+  const dcm::FootstepPlan plan = episode::read_footstep_csv(options.gait.footsteps);
   const double duration = dcm::walk_duration(timing, plan.size());
   if (!(options.time >= 0.0 && options.time <= duration)) {
     std::ostringstream msg;
@@ -91,8 +91,8 @@ void run_step_adjust(const StepAdjustOptions& options) {
 
 void add_step_adjust_command(CLI::App& app) {
   auto options = std::make_shared<StepAdjustOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "step-adjust",
+  CLI::App* cmd = add_command(
+      app, "step-adjust", "Solve one push recovery (the paper's stepping strategy) on a footstep plan, as JSON",
       "One push recovery solve on a footstep file's plan: the ankle set, the split of the DCM error "
       "into xi_ankle and xi_step, f_step, dp and the adjusted footstep after clamping, as JSON. "
       "Vectors are world-frame xy (m); footstep k is line k+2 of the file (after the header).");

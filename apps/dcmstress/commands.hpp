@@ -1,25 +1,24 @@
 #pragma once
 /// @file
 /// Each subcommand lives in its own cmd_<name>.cpp and registers itself on
-/// the top-level CLI11 app through one of these functions.
+/// the top-level CLI11 app through one of these functions; the helpers keep
+/// the subcommands alike.
 
-#include <stdexcept>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "dcmstress/executor/output_folder.hpp"
+
 namespace dcmstress::app {
 
-/// A command that ends with its own exit status (130: interrupted with its
-/// work kept; 3: `check` found a regression); main prints the message.
-class ExitStatus : public std::runtime_error {
- public:
-  ExitStatus(int status, const std::string& message) : std::runtime_error(message), status_(status) {}
-  int status() const noexcept { return status_; }
+/// A subcommand: `summary` (one line) is what `dcmstress --help` lists,
+/// `details` follows the options in `dcmstress NAME --help`.
+CLI::App* add_command(CLI::App& app, const std::string& name, const std::string& summary, const std::string& details);
 
- private:
-  int status_;
-};
+/// What --resume and --force ask of an existing output folder.
+/// @throws dcmstress::InputError if both are given.
+executor::ExistingResults existing_results(bool resume, bool force);
 
 /// `plan`: the planned DCM/VRP reference of a footstep file as CSV.
 void add_plan_command(CLI::App& app);

@@ -3,18 +3,22 @@
 /// Exit status: 0 success, 1 internal failure, 2 bad input (CLI, file, config),
 /// 3 regression found by `check`, 130 interrupted (Ctrl-C) with the work done so far kept.
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "dcmstress/exit_status.hpp"
 #include "dcmstress/input_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "dcmstress: a headless stress-test suite for humanoid push and stumble recovery.\n"
-      "Run 'dcmstress COMMAND --help' for the options of a command."};
+      "Run 'dcmstress COMMAND --help' for the options and details of a command."};
   app.set_version_flag("--version", std::string("dcmstress ") + DCMSTRESS_VERSION);
   app.require_subcommand(1);
   dcmstress::app::add_plan_command(app);
@@ -26,6 +30,17 @@ int main(int argc, char** argv) {
   dcmstress::app::add_check_command(app);
   dcmstress::app::add_max_push_command(app);
 
+  const std::vector<CLI::App*> commands = app.get_subcommands({});
+  const auto is_command = [&](const char* word) {
+    return std::any_of(commands.begin(), commands.end(), [&](const CLI::App* c) { return c->check_name(word); });
+  };
+  if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
+    std::string names;
+    for (const CLI::App* command : commands) names += (names.empty() ? "" : ", ") + command->get_name();
+    std::cerr << "dcmstress: '" << argv[1] << "' is not a command (commands: " << names
+              << "; run dcmstress --help for what each does)\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -40,7 +55,7 @@ int main(int argc, char** argv) {
   } catch (const dcmstress::InputError& e) {
     std::cerr << "dcmstress: " << e.what() << "\n";
     return 2;
-  } catch (const dcmstress::app::ExitStatus& e) {
+  } catch (const dcmstress::ExitStatus& e) {
     std::cerr << "dcmstress: " << e.what() << "\n";
     return e.status();
   } catch (const std::exception& e) {

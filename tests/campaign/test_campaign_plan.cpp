@@ -7,6 +7,7 @@
 #include "dcmstress/campaign/campaign_toml.hpp"
 
 using namespace dcmstress::campaign;
+using dcmstress::episode::EpisodeSpec;
 
 namespace {
 

@@ -11,6 +11,7 @@
 #include "dcmstress/input_error.hpp"
 
 using namespace dcmstress::campaign;
+using dcmstress::episode::Outcome;
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "dcmstress/campaign/episode_spec.hpp"
-#include "dcmstress/campaign/robot_assets.hpp"
+#include "dcmstress/episode/episode_spec.hpp"
+#include "dcmstress/robot/robot_assets.hpp"
 #include "dcmstress/control/gait.hpp"
 #include "dcmstress/control/walking_controller.hpp"
 
@@ -53,11 +53,11 @@ TEST_CASE("the malloc counter sees allocations", "[allocation]") {
 }
 
 TEST_CASE("a walking controller tick allocates nothing", "[allocation]") {
-  const campaign::RobotAssets robot = campaign::load_robot_assets("robots/toro");
+  const robot::RobotAssets robot = robot::load_robot_assets("robots/toro");
   control::GaitSpec gait;
   gait.steps = 4;
   gait.step_width = robot.config.stance.step_width;
-  const control::ControllerConfig config = campaign::controller_config(robot.config, 0.5, 0.1, {});
+  const control::ControllerConfig config = robot::controller_config(robot.config, 0.5, 0.1, {});
   const dcm::Footstep left{Eigen::Vector3d(0, 0.113, 0), 0.0, dcm::Side::Left};
   const dcm::Footstep right{Eigen::Vector3d(0, -0.113, 0), 0.0, dcm::Side::Right};
   const dcm::FootstepPlan plan = control::plan_gait(gait, left, right, 2);

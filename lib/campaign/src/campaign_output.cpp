@@ -1,37 +1,23 @@
 #include "dcmstress/campaign/campaign_output.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <limits>
 
 #include <nlohmann/json.hpp>
 
 #include "dcmstress/campaign/campaign_plan.hpp"
-#include "dcmstress/campaign/episode_output.hpp"
 #include "dcmstress/campaign/recovery_table.hpp"
-#include "dcmstress/campaign/svg_plot.hpp"
+#include "dcmstress/executor/manifest.hpp"
+#include "dcmstress/io/csv_fields.hpp"
+#include "dcmstress/io/svg_heat_map.hpp"
+#include "dcmstress/io/text_file.hpp"
 #include "dcmstress/control/strategy.hpp"
-#include "dcmstress/input_error.hpp"
-#include "manifest_json.hpp"
-#include "strict_toml_table.hpp"
 
 namespace dcmstress::campaign {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Those of `run` and of `max-push`: --force replaces either.
-const std::vector<std::string> kOwnFiles{"campaign.toml",        "campaign.json", "manifest.json",        "journal.csv",
-                                         "episodes.csv",         "recovery.csv",  "summary.json",         "report.md",
-                                         "max_push_journal.csv", "max_push.csv",  "max_push_summary.csv", "max_push.svg"};
-
-bool own_file(const fs::path& name) {
-  const std::string n = name.filename().string();
-  return std::find(kOwnFiles.begin(), kOwnFiles.end(), n) != kOwnFiles.end() ||
-         (name.extension() == ".svg" && (n.starts_with("recovery_") || n.starts_with("difference_")));
-}
 
 std::string file_name_of(const control::Strategy& strategy) {
   std::string name = control::strategy_name(strategy);
@@ -63,12 +49,12 @@ nlohmann::json strategy_totals(const CampaignSpec& spec, const RecoveryTable& ta
 
 std::string tick_text(const Bin& bin) {
   if (std::isinf(bin.low)) return "all";
-  if (bin.low == bin.high) return round_trip_text(bin.low);
-  return round_trip_text(bin.low) + "-" + round_trip_text(bin.high);
+  if (bin.low == bin.high) return io::round_trip_text(bin.low);
+  return io::round_trip_text(bin.low) + "-" + io::round_trip_text(bin.high);
 }
 
-HeatMap heat_map(const CampaignSpec& spec, const RecoveryTable& table, std::string title) {
-  HeatMap m;
+io::HeatMap heat_map(const CampaignSpec& spec, const RecoveryTable& table, std::string title) {
+  io::HeatMap m;
   m.title = std::move(title);
   m.x_label = spec.x.parameter;
   m.y_label = spec.y.parameter;
@@ -90,7 +76,7 @@ std::vector<std::vector<double>> rates(const RecoveryTable& table, std::size_t s
 }  // namespace
 
 std::string resolved_campaign_json(const CampaignSpec& spec) {
-  const EpisodeSpec& b = spec.base;
+  const episode::EpisodeSpec& b = spec.base;
   nlohmann::json j;
   j["robot"] = b.robot.string();
   for (const control::Strategy& s : spec.strategies) j["strategies"].push_back(control::strategy_name(s));
@@ -116,59 +102,34 @@ std::string resolved_campaign_json(const CampaignSpec& spec) {
   return j.dump(2) + "\n";
 }
 
+const executor::ResultFiles& result_files() {
+  static const executor::ResultFiles files{
+      {"campaign.toml", "campaign.json", "manifest.json", "journal.csv", "episodes.csv", "recovery.csv", "summary.json",
+       "report.md", "max_push_journal.csv", "max_push.csv", "max_push_summary.csv", "max_push.svg"},
+      {"recovery_", "difference_"}};
+  return files;
+}
+
 void prepare_output_folder(const fs::path& out, const CampaignSpec& spec, const fs::path& campaign_file,
-                           ExistingResults mode) {
-  prepare_output_folder(out, resolved_campaign_json(spec), campaign_file, mode);
-}
-
-void prepare_output_folder(const fs::path& out, const std::string& resolved, const fs::path& campaign_file,
-                           ExistingResults mode) {
-  const std::string campaign_toml = read_text_file(campaign_file);
-  if (fs::exists(out) && !fs::is_directory(out)) throw InputError("--out " + out.string() + ": exists and is not a folder");
-  if (fs::exists(out) && !fs::is_empty(out)) {
-    const fs::path identity = out / "campaign.json";
-    const bool ours = fs::exists(identity);
-    const bool same = ours && read_text_file(identity) == resolved;
-    if (mode == ExistingResults::Replace) {
-      for (const auto& entry : fs::directory_iterator(out))
-        if (entry.is_regular_file() && own_file(entry.path())) fs::remove(entry.path());
-    } else if (!ours) {
-      throw InputError("--out " + out.string() + ": the folder is not empty and holds no campaign (use another folder, or --force)");
-    } else if (!same) {
-      throw InputError("--out " + out.string() + ": holds the results of another campaign (use another folder, or --force to replace them)");
-    } else if (mode == ExistingResults::Refuse) {
-      throw InputError("--out " + out.string() + ": holds results of this campaign (--resume to continue them, --force to start over)");
-    }
-  }
-  fs::create_directories(out);
-  write_file_atomically(out / "campaign.toml", campaign_toml);
-  write_file_atomically(out / "campaign.json", resolved);
-}
-
-std::string utc_now() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buffer;
+                           executor::ExistingResults mode) {
+  executor::prepare_output_folder(out, resolved_campaign_json(spec), campaign_file, mode, result_files());
 }
 
 void write_manifest(const fs::path& out, const CampaignSpec& spec, const RunInfo& info) {
-  nlohmann::json j = build_manifest("dcmstress");
+  nlohmann::json j = executor::manifest_base("dcmstress");
   j.update({{"seed", spec.seed},
             {"command", info.command},
             {"started", info.started},
             {"ended", info.ended},
             {"threads", info.threads},
             {"ranks", info.ranks},
-            {"shard", std::to_string(info.shard.index) + "/" + std::to_string(info.shard.count)},
+            {"shard", info.shard.text()},
             {"episodes_in_campaign", episode_count(spec)},
             {"episodes_in_shard", info.report.total},
             {"episodes_done", info.report.done},
             {"episodes_run_now", info.report.ran},
             {"interrupted", info.interrupted}});
-  write_file_atomically(out / "manifest.json", j.dump(2) + "\n");
+  io::write_file_atomically(out / "manifest.json", j.dump(2) + "\n");
 }
 
 std::string results_markdown(const CampaignSpec& spec, const std::vector<EpisodeRecord>& records) {
@@ -179,28 +140,28 @@ void write_results(const fs::path& out, const CampaignSpec& spec, std::vector<Ep
   std::sort(records.begin(), records.end(), [](const EpisodeRecord& a, const EpisodeRecord& b) { return a.index < b.index; });
   std::string csv = episodes_csv_header(spec);
   for (const EpisodeRecord& r : records) csv += episodes_csv_row(spec, r);
-  write_file_atomically(out / "episodes.csv", csv);
+  io::write_file_atomically(out / "episodes.csv", csv);
 
   const RecoveryTable table = recovery_table(spec, records);
-  write_file_atomically(out / "recovery.csv", recovery_csv(spec, table));
+  io::write_file_atomically(out / "recovery.csv", recovery_csv(spec, table));
   const nlohmann::json summary{{"episodes", records.size()},
                                {"table", {{"x", spec.x.parameter}, {"y", spec.y.parameter}}},
                                {"strategies", strategy_totals(spec, table)}};
-  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  io::write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
 
   std::string report = "# Campaign report\n\n" + std::to_string(records.size()) + " episodes, seed " + std::to_string(spec.seed) +
                        "; recovery rate [Wilson 95 % interval] (n) per bin of " + spec.y.parameter + " (rows) and " +
                        spec.x.parameter + " (columns); `error` episodes are left out of n.\n\n" + recovery_markdown(spec, table);
   report += "## Plots\n\n";
   for (std::size_t s = 0; s < spec.strategies.size(); ++s) {
-    HeatMap m = heat_map(spec, table, "Recovery rate, " + control::strategy_name(spec.strategies[s]));
+    io::HeatMap m = heat_map(spec, table, "Recovery rate, " + control::strategy_name(spec.strategies[s]));
     m.values = rates(table, s);
     const std::string name = "recovery_" + file_name_of(spec.strategies[s]) + ".svg";
-    write_file_atomically(out / name, render_heatmap_svg(m));
+    io::write_file_atomically(out / name, io::render_heatmap_svg(m));
     report += "![" + name + "](" + name + ")\n";
   }
   for (std::size_t s = 1; s < spec.strategies.size(); ++s) {
-    HeatMap m = heat_map(spec, table, "Recovery rate, " + control::strategy_name(spec.strategies[s]) + " minus " +
+    io::HeatMap m = heat_map(spec, table, "Recovery rate, " + control::strategy_name(spec.strategies[s]) + " minus " +
                                           control::strategy_name(spec.strategies[0]));
     m.values = rates(table, s);
     const auto base = rates(table, 0);
@@ -209,10 +170,10 @@ void write_results(const fs::path& out, const CampaignSpec& spec, std::vector<Ep
     m.min = -1.0;
     m.diverging = true;
     const std::string name = "difference_" + file_name_of(spec.strategies[s]) + "_minus_" + file_name_of(spec.strategies[0]) + ".svg";
-    write_file_atomically(out / name, render_heatmap_svg(m));
+    io::write_file_atomically(out / name, io::render_heatmap_svg(m));
     report += "![" + name + "](" + name + ")\n";
   }
-  write_file_atomically(out / "report.md", report);
+  io::write_file_atomically(out / "report.md", report);
 }
 
 }  // namespace dcmstress::campaign

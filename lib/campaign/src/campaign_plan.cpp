@@ -1,14 +1,13 @@
 #include "dcmstress/campaign/campaign_plan.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include <urdf_model/model.h>
 
 #include "dcmstress/campaign/counter_random.hpp"
-#include "dcmstress/campaign/episode.hpp"
-#include "dcmstress/campaign/robot_assets.hpp"
+#include "dcmstress/episode/episode_timeline.hpp"
+#include "dcmstress/io/csv_fields.hpp"
 #include "dcmstress/input_error.hpp"
 
 namespace dcmstress::campaign {
@@ -26,7 +25,7 @@ double draw(const ParameterSource& source, bool integer, CounterRandom& random) 
   }
 }
 
-void apply(Perturbation& p, ParameterTarget target, double value) {
+void apply(episode::Perturbation& p, ParameterTarget target, double value) {
   switch (target) {
     case ParameterTarget::Step: p.at.step = static_cast<std::size_t>(value); break;
     case ParameterTarget::Phase: p.at.support = value == 0.0 ? dcm::Support::Single : dcm::Support::Double; break;
@@ -42,13 +41,7 @@ void apply(Perturbation& p, ParameterTarget target, double value) {
 
 std::string Parameter::format(double value) const {
   if (!labels.empty()) return labels.at(static_cast<std::size_t>(value));
-  return round_trip_text(value);
-}
-
-std::string round_trip_text(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+  return io::round_trip_text(value);
 }
 
 std::size_t case_count(const CampaignSpec& spec) {
@@ -77,31 +70,31 @@ std::vector<double> case_values(const CampaignSpec& spec, std::size_t case_index
   return values;
 }
 
-EpisodeSpec episode_spec(const CampaignSpec& spec, std::size_t strategy, const std::vector<double>& values) {
-  EpisodeSpec episode = spec.base;
+episode::EpisodeSpec episode_spec(const CampaignSpec& spec, std::size_t strategy, const std::vector<double>& values) {
+  episode::EpisodeSpec episode = spec.base;
   episode.strategy = spec.strategies.at(strategy);
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
     const Parameter& p = spec.parameters[k];
-    Perturbation& target = p.swing ? episode.swing_disturbance->force : episode.push->force;
+    episode::Perturbation& target = p.swing ? episode.swing_disturbance->force : episode.push->force;
     apply(target, p.target, values[k]);
   }
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
     const Parameter& p = spec.parameters[k];
     if (p.target != ParameterTarget::Fraction) continue;
-    Perturbation& target = p.swing ? episode.swing_disturbance->force : episode.push->force;
+    episode::Perturbation& target = p.swing ? episode.swing_disturbance->force : episode.push->force;
     target.at.offset = values[k] * (target.at.support == dcm::Support::Single ? episode.t_ss : episode.t_ds);
   }
   return episode;
 }
 
-void validate_cases(const CampaignSpec& spec, const RobotAssets& robot, const std::string& file) {
+void validate_cases(const CampaignSpec& spec, const robot::RobotAssets& robot, const std::string& file) {
   if (spec.base.push && !robot.urdf->getLink(spec.base.push->link))
     throw InputError(file + ": push.link: '" + spec.base.push->link + "' is not a link of " + spec.base.robot.string());
-  const std::size_t footsteps = episode_plan(robot, spec.base).size();
+  const std::size_t footsteps = episode::episode_plan(robot, spec.base).size();
   for (std::size_t c = 0; c < case_count(spec); ++c) {
     const std::vector<double> values = case_values(spec, c);
     try {
-      episode_timeline(episode_spec(spec, 0, values), footsteps);
+      episode::episode_timeline(episode_spec(spec, 0, values), footsteps);
     } catch (const InputError& e) {
       std::string where;
       for (std::size_t k = 0; k < values.size(); ++k)

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "campaign_document.hpp"
-#include "dcmstress/campaign/episode_toml.hpp"
+#include "dcmstress/campaign/campaign_document.hpp"
+#include "dcmstress/episode/episode_toml.hpp"
 #include "dcmstress/input_error.hpp"
-#include "episode_toml_sections.hpp"
+#include "dcmstress/episode/episode_tables.hpp"
+#include "dcmstress/io/text_file.hpp"
 
 namespace dcmstress::campaign {
 namespace {
@@ -32,12 +33,12 @@ constexpr double kMinNormalMass = 0.01;
 
 double standard_normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
-void require_integers(StrictTomlTable& t, const std::string& key, const std::vector<double>& values) {
+void require_integers(io::StrictTomlTable& t, const std::string& key, const std::vector<double>& values) {
   for (double v : values)
     if (v != std::floor(v)) t.error(key, "expected whole numbers (a step index), got " + std::to_string(v));
 }
 
-std::vector<double> read_grid(StrictTomlTable& g, const std::string& key, const Range& r) {
+std::vector<double> read_grid(io::StrictTomlTable& g, const std::string& key, const Range& r) {
   const double start = g.number("start", r.lower, r.upper, r.unit, r.open_lower);
   const double stop = g.number("stop", r.lower, r.upper, r.unit, r.open_lower);
   const double step = g.number("step", 0.0, r.upper - r.lower, r.unit, true);
@@ -50,7 +51,7 @@ std::vector<double> read_grid(StrictTomlTable& g, const std::string& key, const 
   return values;
 }
 
-ParameterSource read_distribution(StrictTomlTable& d, const Range& r) {
+ParameterSource read_distribution(io::StrictTomlTable& d, const Range& r) {
   const std::string kind = d.string("distribution");
   if (kind == "uniform") {
     if (d.has("mean") || d.has("sd")) d.error(d.has("mean") ? "mean" : "sd", "not a key of a uniform distribution (allowed: min, max)");
@@ -72,7 +73,7 @@ ParameterSource read_distribution(StrictTomlTable& d, const Range& r) {
 }
 
 /// A fixed number, a list, a grid {start, stop, step} or a distribution {distribution = "uniform"|"normal", ...}.
-ParameterSource read_source(StrictTomlTable& t, const std::string& key, const Range& r) {
+ParameterSource read_source(io::StrictTomlTable& t, const std::string& key, const Range& r) {
   switch (t.type(key)) {
     case toml::node_type::array: {
       std::vector<double> values = t.numbers(key, 1, r.lower, r.upper, r.unit, r.open_lower);
@@ -81,7 +82,7 @@ ParameterSource read_source(StrictTomlTable& t, const std::string& key, const Ra
       return values;
     }
     case toml::node_type::table: {
-      StrictTomlTable sub = t.table(key, {"start", "stop", "step", "distribution", "min", "max", "mean", "sd"});
+      io::StrictTomlTable sub = t.table(key, {"start", "stop", "step", "distribution", "min", "max", "mean", "sd"});
       if (sub.has("distribution")) {
         for (const char* k : {"start", "stop", "step"})
           if (sub.has(k)) sub.error(k, "a table is either a grid {start, stop, step} or a distribution, not both");
@@ -110,7 +111,7 @@ Parameter make_parameter(std::string prefix, const char* key, ParameterTarget ta
 
 /// The parameters of [push] or [swing_disturbance], in column order (no
 /// impulse for max-push, which searches it).
-void read_perturbation(StrictTomlTable& t, bool swing, CampaignCommand command, std::vector<Parameter>& out) {
+void read_perturbation(io::StrictTomlTable& t, bool swing, CampaignCommand command, std::vector<Parameter>& out) {
   const std::string prefix = swing ? "swing" : "push";
   out.push_back(make_parameter(prefix, "step", ParameterTarget::Step, swing, read_source(t, "step", kStep)));
   if (!swing) {
@@ -119,7 +120,7 @@ void read_perturbation(StrictTomlTable& t, bool swing, CampaignCommand command, 
       const std::vector<std::string> names =
           t.type("phase") == toml::node_type::array ? t.strings("phase", 1) : std::vector<std::string>{t.string("phase")};
       phases.clear();
-      for (const std::string& name : names) phases.push_back(parse_support(name, t.where("phase")) == dcm::Support::Single ? 0.0 : 1.0);
+      for (const std::string& name : names) phases.push_back(episode::parse_support(name, t.where("phase")) == dcm::Support::Single ? 0.0 : 1.0);
     }
     Parameter phase = make_parameter(prefix, "phase", ParameterTarget::Phase, swing, phases);
     phase.labels = {"SS", "DS"};  // indexed by the value
@@ -147,7 +148,7 @@ std::pair<double, double> span(const Parameter& p) {
   return {n.min, n.max};
 }
 
-TableAxis read_axis(StrictTomlTable& t, const char* key, const char* edges_key, const std::string& fallback,
+TableAxis read_axis(io::StrictTomlTable& t, const char* key, const char* edges_key, const std::string& fallback,
                     const std::vector<Parameter>& parameters) {
   TableAxis axis;
   axis.parameter = t.has(key) ? t.string(key) : fallback;
@@ -183,7 +184,7 @@ TableAxis read_axis(StrictTomlTable& t, const char* key, const char* edges_key, 
 }
 
 /// The keys a max-push campaign may not have, and the [push] it needs.
-void reject_max_push_keys(const StrictTomlTable& root) {
+void reject_max_push_keys(const io::StrictTomlTable& root) {
   if (!root.has("push")) root.error("push", "missing: max-push searches the impulse of a [push]");
   if (root.has("swing_disturbance"))
     root.error("swing_disturbance", "not supported by max-push (it searches the impulse of the push alone)");
@@ -193,7 +194,7 @@ void reject_max_push_keys(const StrictTomlTable& root) {
 
 /// Max-push searches at one push timing and duration (the timings to sample
 /// go in [max_push]) over a direction, a list or a grid of them.
-void require_single_timing(const StrictTomlTable& t, const std::vector<Parameter>& parameters) {
+void require_single_timing(const io::StrictTomlTable& t, const std::vector<Parameter>& parameters) {
   for (const Parameter& p : parameters) {
     const std::string key = p.name.substr(p.name.find('.') + 1);
     if (p.target == ParameterTarget::DirectionDeg) {
@@ -208,7 +209,7 @@ void require_single_timing(const StrictTomlTable& t, const std::vector<Parameter
 
 CampaignSpec read_campaign_document(const toml::table& document, const std::filesystem::path& file, CampaignCommand command,
                                     const CampaignExtras& extras) {
-  StrictTomlTable root(document, file, "",
+  io::StrictTomlTable root(document, file, "",
                        {"robot", "strategies", "seed", "samples", "stand_time", "gait", "push", "swing_disturbance",
                         "termination", "table", "max_push"});
   const bool max_push = command == CampaignCommand::MaxPush;
@@ -216,7 +217,7 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
     root.error("max_push", "a max-push campaign: search it with `dcmstress max-push` (`dcmstress run` takes push.impulse and no [max_push])");
   if (max_push) reject_max_push_keys(root);
   CampaignSpec spec;
-  EpisodeSpec& base = spec.base;
+  episode::EpisodeSpec& base = spec.base;
   if (root.has("robot")) base.robot = root.string("robot");
   for (const std::string& name : root.strings("strategies", 1)) {
     const auto strategy = control::strategy_from_name(name);
@@ -238,13 +239,13 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
   }
   if (root.has("stand_time")) base.stand_time = root.number("stand_time", 0.0, 60.0, "s");
   if (root.has("gait")) {
-    StrictTomlTable gait = root.table("gait", kGaitKeys);
-    read_gait(gait, base);
+    io::StrictTomlTable gait = root.table("gait", episode::kGaitKeys);
+    episode::read_gait(gait, base);
   }
   if (!root.has("push") && !root.has("swing_disturbance")) root.error("push", "missing: a campaign needs a [push] or a [swing_disturbance] table");
   if (root.has("push")) {
-    StrictTomlTable t = root.table("push", {"link", "point", "step", "phase", "offset", "fraction", "direction_deg", "impulse", "duration"});
-    base.push = Push{};
+    io::StrictTomlTable t = root.table("push", {"link", "point", "step", "phase", "offset", "fraction", "direction_deg", "impulse", "duration"});
+    base.push = episode::Push{};
     if (t.has("link")) base.push->link = t.string("link");
     if (t.has("point")) base.push->force.point = t.vector<3>("point", -2.0, 2.0, "m");
     if (max_push && t.has("impulse"))
@@ -253,19 +254,19 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
     if (max_push) require_single_timing(t, spec.parameters);
   }
   if (root.has("swing_disturbance")) {
-    StrictTomlTable t = root.table("swing_disturbance", {"point", "step", "offset", "fraction", "direction_deg", "impulse", "duration"});
-    base.swing_disturbance = SwingDisturbance{};
+    io::StrictTomlTable t = root.table("swing_disturbance", {"point", "step", "offset", "fraction", "direction_deg", "impulse", "duration"});
+    base.swing_disturbance = episode::SwingDisturbance{};
     if (t.has("point")) {
       base.swing_disturbance->at_sole = false;
       base.swing_disturbance->force.point = t.vector<3>("point", -2.0, 2.0, "m");
     }
     read_perturbation(t, true, command, spec.parameters);
   }
-  if (root.has("termination")) read_termination(root.table("termination", kTerminationKeys), base.termination);
+  if (root.has("termination")) episode::read_termination(root.table("termination", episode::kTerminationKeys), base.termination);
 
   const std::string prefix = base.push ? "push" : "swing";
   if (root.has("table")) {
-    StrictTomlTable table = root.table("table", {"x", "y", "x_edges", "y_edges"});
+    io::StrictTomlTable table = root.table("table", {"x", "y", "x_edges", "y_edges"});
     spec.x = read_axis(table, "x", "x_edges", prefix + ".direction_deg", spec.parameters);
     spec.y = read_axis(table, "y", "y_edges", prefix + ".impulse", spec.parameters);
   } else if (!max_push) {  // max-push has no tables
@@ -287,11 +288,11 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
 }
 
 CampaignSpec parse_campaign_spec(const std::string& toml_text, const std::filesystem::path& file) {
-  return read_campaign_document(parse_toml(toml_text, file), file, CampaignCommand::Run);
+  return read_campaign_document(io::parse_toml(toml_text, file), file, CampaignCommand::Run);
 }
 
 CampaignSpec load_campaign_spec(const std::filesystem::path& file) {
-  return parse_campaign_spec(read_text_file(file), file);
+  return parse_campaign_spec(io::read_text_file(file), file);
 }
 
 }  // namespace dcmstress::campaign

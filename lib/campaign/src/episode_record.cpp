@@ -1,12 +1,11 @@
 #include "dcmstress/campaign/episode_record.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
-#include "dcmstress/campaign/campaign_plan.hpp"
 #include "dcmstress/control/strategy.hpp"
 #include "dcmstress/input_error.hpp"
+#include "dcmstress/io/csv_fields.hpp"
 
 namespace dcmstress::campaign {
 namespace {
@@ -16,48 +15,30 @@ constexpr std::string_view kMetricColumns =
     "max_touchdown_error,swing_touchdown_error_x";
 constexpr std::size_t kMetricCount = 10;
 
-std::string clean_reason(std::string reason) {
-  std::replace_if(reason.begin(), reason.end(), [](char c) { return c == ',' || c == '"' || c == '\n' || c == '\r'; }, ' ');
-  return reason;
-}
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma - start));
-    if (comma == std::string_view::npos) return fields;
-    start = comma + 1;
-  }
-}
-
 template <typename T>
 T parse_number(std::string_view text, const std::string& where, std::string_view column) {
-  T value{};
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size() || text.empty())
-    throw InputError(where + ": column " + std::string(column) + ": '" + std::string(text) + "' is not a number");
-  return value;
+  const std::optional<T> value = io::parse_number<T>(text);
+  if (!value) throw InputError(where + ": column " + std::string(column) + ": '" + std::string(text) + "' is not a number");
+  return *value;
 }
 
 /// A finite value, else 0 with the record turned into an error.
 double finite_or_flag(double value, EpisodeRecord& record, const char* what) {
   if (std::isfinite(value)) return value;
-  record.outcome = Outcome::Error;
+  record.outcome = episode::Outcome::Error;
   record.reason = std::string("non-finite ") + what;
   return 0.0;
 }
 
 }  // namespace
 
-EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<double> values, const EpisodeResult& result) {
+EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<double> values, const episode::EpisodeResult& result) {
   EpisodeRecord r;
   r.index = index;
   r.strategy = strategy;
   r.values = std::move(values);
   r.outcome = result.outcome;
-  r.reason = clean_reason(result.reason);
+  r.reason = io::clean_field(result.reason);
   if (result.fall_time) r.fall_time = finite_or_flag(*result.fall_time, r, "fall_time");
   r.end_time = finite_or_flag(result.end_time, r, "end_time");
   r.steps_completed = result.steps_completed;
@@ -65,7 +46,7 @@ EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<d
   r.rms_dcm_error = finite_or_flag(result.rms_dcm_error, r, "rms_dcm_error");
   r.max_step_adjustment = finite_or_flag(result.max_step_adjustment, r, "max_step_adjustment");
   double touchdown = 0.0;
-  for (const TouchdownRecord& t : result.touchdowns) touchdown = std::max(touchdown, t.error());
+  for (const episode::TouchdownRecord& t : result.touchdowns) touchdown = std::max(touchdown, t.error());
   r.max_touchdown_error = finite_or_flag(touchdown, r, "touchdown error");
   if (result.swing_touchdown_error_x)
     r.swing_touchdown_error_x = finite_or_flag(*result.swing_touchdown_error_x, r, "swing touchdown error");
@@ -77,8 +58,8 @@ EpisodeRecord error_record(std::size_t index, std::size_t strategy, std::vector<
   r.index = index;
   r.strategy = strategy;
   r.values = std::move(values);
-  r.outcome = Outcome::Error;
-  r.reason = clean_reason(message);
+  r.outcome = episode::Outcome::Error;
+  r.reason = io::clean_field(message);
   return r;
 }
 
@@ -104,17 +85,17 @@ std::string episodes_csv_row(const CampaignSpec& spec, const EpisodeRecord& r) {
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) field(spec.parameters[k].format(r.values.at(k)));
   field(to_string(r.outcome));
   field(r.reason);
-  field(r.fall_time ? round_trip_text(*r.fall_time) : std::string());
-  field(round_trip_text(r.end_time));
+  field(r.fall_time ? io::round_trip_text(*r.fall_time) : std::string());
+  field(io::round_trip_text(r.end_time));
   field(std::to_string(r.steps_completed));
-  for (double m : {r.max_dcm_error, r.rms_dcm_error, r.max_step_adjustment, r.max_touchdown_error}) field(round_trip_text(m));
-  field(r.swing_touchdown_error_x ? round_trip_text(*r.swing_touchdown_error_x) : std::string());
+  for (double m : {r.max_dcm_error, r.rms_dcm_error, r.max_step_adjustment, r.max_touchdown_error}) field(io::round_trip_text(m));
+  field(r.swing_touchdown_error_x ? io::round_trip_text(*r.swing_touchdown_error_x) : std::string());
   row += '\n';
   return row;
 }
 
 EpisodeRecord parse_episodes_csv_row(const CampaignSpec& spec, std::string_view line, const std::string& where) {
-  const std::vector<std::string_view> f = split(line);
+  const std::vector<std::string_view> f = io::split_fields(line);
   const std::size_t n_params = spec.parameters.size();
   if (f.size() != 2 + n_params + kMetricCount)
     throw InputError(where + ": expected " + std::to_string(2 + n_params + kMetricCount) + " columns, got " +
@@ -137,11 +118,9 @@ EpisodeRecord parse_episodes_csv_row(const CampaignSpec& spec, std::string_view 
     }
   }
   const std::size_t m = 2 + n_params;
-  const std::string_view outcome = f[m];
-  if (outcome == "recovered") r.outcome = Outcome::Recovered;
-  else if (outcome == "fell") r.outcome = Outcome::Fell;
-  else if (outcome == "error") r.outcome = Outcome::Error;
-  else throw InputError(where + ": outcome '" + std::string(outcome) + "' (allowed: recovered, fell, error)");
+  const std::optional<episode::Outcome> outcome = episode::outcome_from_string(f[m]);
+  if (!outcome) throw InputError(where + ": outcome '" + std::string(f[m]) + "' (allowed: recovered, fell, error)");
+  r.outcome = *outcome;
   r.reason = std::string(f[m + 1]);
   if (!f[m + 2].empty()) r.fall_time = parse_number<double>(f[m + 2], where, "fall_time");
   r.end_time = parse_number<double>(f[m + 3], where, "end_time");

@@ -6,8 +6,8 @@
 #include <limits>
 #include <set>
 
-#include "dcmstress/campaign/campaign_plan.hpp"
 #include "dcmstress/control/strategy.hpp"
+#include "dcmstress/io/csv_fields.hpp"
 
 namespace dcmstress::campaign {
 namespace {
@@ -49,9 +49,9 @@ std::string fixed(double value, int digits) {
 
 std::string bin_text(const Bin& bin, bool last) {
   if (std::isinf(bin.low)) return "all";
-  if (bin.low == bin.high) return round_trip_text(bin.low);
+  if (bin.low == bin.high) return io::round_trip_text(bin.low);
   std::string text(1, '[');
-  text += round_trip_text(bin.low) + ", " + round_trip_text(bin.high);
+  text += io::round_trip_text(bin.low) + ", " + io::round_trip_text(bin.high);
   text += last ? ']' : ')';
   return text;
 }
@@ -87,12 +87,12 @@ RecoveryTable recovery_table(const CampaignSpec& spec, const std::vector<Episode
                                                               ? &table.cells[r.strategy][i][j]
                                                               : nullptr}) {
       if (!cell) continue;
-      if (r.outcome == Outcome::Error) {
+      if (r.outcome == episode::Outcome::Error) {
         ++cell->errors;
         continue;
       }
       ++cell->n;
-      if (r.outcome == Outcome::Recovered) ++cell->recovered;
+      if (r.outcome == episode::Outcome::Recovered) ++cell->recovered;
     }
   }
   return table;
@@ -102,7 +102,7 @@ std::string recovery_csv(const CampaignSpec& spec, const RecoveryTable& table) {
   const std::string x = spec.x.parameter.empty() ? "x" : spec.x.parameter;
   const std::string y = spec.y.parameter.empty() ? "y" : spec.y.parameter;
   std::string csv = "strategy," + x + "_low," + x + "_high," + y + "_low," + y + "_high,n,recovered,fell,error,rate,ci_low,ci_high\n";
-  const auto edge = [](double v) { return std::isinf(v) ? std::string() : round_trip_text(v); };
+  const auto edge = [](double v) { return std::isinf(v) ? std::string() : io::round_trip_text(v); };
   for (std::size_t s = 0; s < spec.strategies.size(); ++s) {
     for (std::size_t i = 0; i < table.x_bins.size(); ++i) {
       for (std::size_t j = 0; j < table.y_bins.size(); ++j) {

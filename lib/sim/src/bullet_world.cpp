@@ -69,7 +69,7 @@ std::unique_ptr<btMultiBody> make_multibody(const RobotDescription& robot, const
   for (int link = 0; link < num_links; ++link) {
     const Segment& s = robot.segments[link + 1];
     const Segment& parent = robot.segments[s.parent];
-    // Bullet's link frames are the principal CoM frames (bullet-notes pitfall 8).
+    // Bullet's link frames are the principal CoM frames (docs/bullet.md, pitfall 8).
     const Eigen::Isometry3d X_pcom_joint = parent.X_segment_com.inverse() * s.X_parent_joint;
     const Eigen::Isometry3d X_pcom_com = X_pcom_joint * s.X_segment_com;
     const Eigen::Matrix3d R_com_S = s.X_segment_com.linear().transpose();

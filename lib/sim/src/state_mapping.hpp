@@ -1,6 +1,6 @@
 #pragma once
 // The shared-convention state (base = root link frame) to and from Bullet's
-// state (base = the base's principal CoM frame, pitfall 8).
+// state (base = the base's principal CoM frame, docs/bullet.md pitfall 8).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -13,7 +13,7 @@ class btMultiBody;
 namespace dcmstress::sim {
 
 /// Sets base pose and twist and the joint coordinates; the caller then runs
-/// forward kinematics and updates the colliders (pitfall 11).
+/// forward kinematics and updates the colliders (docs/bullet.md, pitfall 11).
 void write_state(const RobotDescription& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& v, btMultiBody& body);
 
 /// q (7 + n) and v (6 + n) in the shared conventions.

@@ -18,46 +18,35 @@
 #include <string>
 #include <vector>
 
-#include "dcmstress/campaign/campaign_runner.hpp"
 #include "dcmstress/campaign/campaign_spec.hpp"
 #include "dcmstress/campaign/episode_record.hpp"
+#include "dcmstress/executor/output_folder.hpp"
+#include "dcmstress/executor/shard.hpp"
 
 namespace dcmstress::campaign {
 
 /// campaign.json's text.
 std::string resolved_campaign_json(const CampaignSpec& spec);
 
-/// What to do with an output folder that already holds results.
-enum class ExistingResults {
-  Refuse,   ///< only an empty or missing folder is used
-  Resume,   ///< the same campaign's results are continued
-  Replace,  ///< the campaign files of whatever campaign is there are removed first
-};
+/// The files of `run`, `merge` and `max-push` in an output folder: --force
+/// removes them all, whichever of these commands wrote the folder.
+const executor::ResultFiles& result_files();
 
-/// Creates `out` or checks it may be used; copies the campaign file to
-/// campaign.toml and writes campaign.json.
+/// Creates `out` or checks it may be used (executor/output_folder.hpp);
+/// copies the campaign file to campaign.toml and writes campaign.json.
 /// @throws dcmstress::InputError if it holds results it may not touch.
 void prepare_output_folder(const std::filesystem::path& out, const CampaignSpec& spec,
-                           const std::filesystem::path& campaign_file, ExistingResults mode);
-
-/// The same for any command's results (`dcmstress max-push`): `resolved` is
-/// the campaign.json that identifies them. --force (Replace) removes the
-/// files of `run` and of `max-push` alike.
-void prepare_output_folder(const std::filesystem::path& out, const std::string& resolved,
-                           const std::filesystem::path& campaign_file, ExistingResults mode);
+                           const std::filesystem::path& campaign_file, executor::ExistingResults mode);
 
 struct RunInfo {
   std::string command;         ///< the command line
   std::string started, ended;  ///< UTC, ISO 8601
   unsigned threads = 1;        ///< per rank
   std::size_t ranks = 1;       ///< of an MPI run; 1 otherwise
-  Shard shard;
-  RunReport report;
+  executor::Shard shard;
+  executor::RunReport report;
   bool interrupted = false;
 };
-
-/// UTC now, ISO 8601 to the second.
-std::string utc_now();
 
 /// manifest.json.
 void write_manifest(const std::filesystem::path& out, const CampaignSpec& spec, const RunInfo& info);

@@ -17,10 +17,9 @@
 #include <vector>
 
 #include "dcmstress/campaign/campaign_spec.hpp"
+#include "dcmstress/robot/robot_assets.hpp"
 
 namespace dcmstress::campaign {
-
-struct RobotAssets;
 
 /// Cases x strategies.
 std::size_t episode_count(const CampaignSpec& spec);
@@ -31,14 +30,11 @@ std::size_t case_count(const CampaignSpec& spec);
 std::vector<double> case_values(const CampaignSpec& spec, std::size_t case_index);
 
 /// The episode of a strategy on a case with these parameter values.
-EpisodeSpec episode_spec(const CampaignSpec& spec, std::size_t strategy, const std::vector<double>& values);
+episode::EpisodeSpec episode_spec(const CampaignSpec& spec, std::size_t strategy, const std::vector<double>& values);
 
 /// Checks every case against the walk (perturbations inside it, on a known
 /// link) before any episode runs.
 /// @throws dcmstress::InputError naming `file`, the case and its values.
-void validate_cases(const CampaignSpec& spec, const RobotAssets& robot, const std::string& file);
-
-/// The shortest decimal text that reads back as exactly `value`.
-std::string round_trip_text(double value);
+void validate_cases(const CampaignSpec& spec, const robot::RobotAssets& robot, const std::string& file);
 
 }  // namespace dcmstress::campaign

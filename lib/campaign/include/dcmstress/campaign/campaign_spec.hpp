@@ -14,7 +14,7 @@
 
 #include <Eigen/Core>
 
-#include "dcmstress/campaign/episode_spec.hpp"
+#include "dcmstress/episode/episode_spec.hpp"
 #include "dcmstress/control/strategy.hpp"
 
 namespace dcmstress::campaign {
@@ -68,7 +68,7 @@ struct TableAxis {
 };
 
 struct CampaignSpec {
-  EpisodeSpec base;                          ///< robot, gait, termination; push and swing_disturbance
+  episode::EpisodeSpec base;                          ///< robot, gait, termination; push and swing_disturbance
                                              ///< when the campaign has them (values set per episode)
   std::vector<control::Strategy> strategies; ///< compared on the same perturbations
   std::uint64_t seed = 1;

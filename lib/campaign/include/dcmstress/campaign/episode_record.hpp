@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "dcmstress/campaign/campaign_spec.hpp"
-#include "dcmstress/campaign/episode.hpp"
+#include "dcmstress/episode/episode_result.hpp"
 
 namespace dcmstress::campaign {
 
@@ -23,7 +23,7 @@ struct EpisodeRecord {
   std::size_t index = 0;
   std::size_t strategy = 0;            ///< index into CampaignSpec::strategies
   std::vector<double> values;          ///< one per parameter, column order
-  Outcome outcome = Outcome::Error;
+  episode::Outcome outcome = episode::Outcome::Error;
   std::string reason;                  ///< without commas, quotes or line breaks
   std::optional<double> fall_time;     ///< s
   double end_time = 0.0;               ///< s
@@ -32,12 +32,12 @@ struct EpisodeRecord {
   double rms_dcm_error = 0.0;          ///< m
   double max_step_adjustment = 0.0;    ///< m
   double max_touchdown_error = 0.0;    ///< m, over the touchdowns
-  std::optional<double> swing_touchdown_error_x;  ///< m, EpisodeResult::swing_touchdown_error_x
+  std::optional<double> swing_touchdown_error_x;  ///< m, episode::EpisodeResult::swing_touchdown_error_x
 };
 
 /// The record of an episode's result.
 EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<double> values,
-                          const EpisodeResult& result);
+                          const episode::EpisodeResult& result);
 /// The record of an episode that threw (outcome error, the message as reason).
 EpisodeRecord error_record(std::size_t index, std::size_t strategy, std::vector<double> values,
                            const std::string& message);

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Whole-body torque control on lib/model: a Jacobian-transpose momentum
-/// controller in the shape of shared/design/controller.md.
+/// controller in the shape of docs/controller.md.
 ///
 ///   tau = g_j(q) - sum_feet J_sole,j^T w_foot              (contact wrenches)
 ///       + M_ll J_l^+ (a_ref + K_p e + K_d edot)            (swing-foot task)

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Gait timing and the phase coefficients of the DCM reference (seed paper
-/// section II-A, restated in shared/design/equations.md).
+/// section II-A, restated in docs/equations.md).
 
 namespace dcmstress::dcm {
 

@@ -27,7 +27,7 @@ struct SimConfig {
   int substeps = 1;  // Bullet steps of dt / substeps per step()
   ContactSolver solver = ContactSolver::kMlcpDantzig;
   int solver_iterations = 10;  // iterations of the sequential-impulse solver (also the MLCP fallback)
-  double global_cfm = 1e-9;    // constraint force mixing; the MLCP needs >= 1e-9 (bullet-notes pitfall 10)
+  double global_cfm = 1e-9;    // constraint force mixing; the MLCP needs >= 1e-9 (docs/bullet.md, pitfall 10)
   // Coulomb coefficients; Bullet's contact uses the product of the two bodies'
   // coefficients (foot_friction * ground_friction for a foot on the ground).
   double foot_friction = 0.9;                                  // the foot soles

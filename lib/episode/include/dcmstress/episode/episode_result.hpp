@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// What an episode ends with: its outcome, the reason, and its metrics.
+///
+/// Outcome rules: `fell` as soon as the simulator detects a fall (a link other
+/// than a foot touches the ground, the pelvis is too low, or the CoM is too
+/// far outside the support); `error` when the controller or the simulator
+/// throws or the state or the torques stop being finite; otherwise, at the
+/// judgement time (Termination), `recovered` if the DCM has stayed within
+/// dcm_error_bound of the planned DCM (the plan as updated at touchdowns) for
+/// the last hold_time, else `fell` with reason `dcm_error`. The judgement time
+/// is settle_time after the end of the walk, or after the last perturbation
+/// when walk_to_end is false, and at most max_time (reason `max_time`).
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "dcmstress/control/angles.hpp"
+
+namespace dcmstress::episode {
+
+enum class Outcome { Recovered, Fell, Error };
+
+std::string_view to_string(Outcome outcome) noexcept;
+/// The outcome `text` names (as to_string writes it), or nothing.
+std::optional<Outcome> outcome_from_string(std::string_view text) noexcept;
+
+/// A touchdown: where the swing foot was sent and where it landed.
+struct TouchdownRecord {
+  std::size_t footstep = 0;
+  double t = 0.0;                                        ///< s, episode time
+  Eigen::Vector3d p_W_target = Eigen::Vector3d::Zero();  ///< m
+  Eigen::Vector3d p_W_landed = Eigen::Vector3d::Zero();  ///< m
+  double yaw_target = 0.0;                               ///< rad
+  double yaw_landed = 0.0;                               ///< rad
+  double error() const { return (p_W_landed - p_W_target).head<2>().norm(); }  ///< m, in xy
+  double yaw_error() const { return std::abs(control::wrap_angle(yaw_landed - yaw_target)); }  ///< rad
+};
+
+struct EpisodeResult {
+  Outcome outcome = Outcome::Error;
+  std::string reason;                 ///< fall reason, "walk_completed", "settled", "max_time", "dcm_error"
+                                      ///< or the error
+  std::optional<double> fall_time;    ///< s, episode time of the fall
+  double end_time = 0.0;              ///< s, episode time at which the episode ended
+  int steps_completed = 0;            ///< touchdowns
+  double max_dcm_error = 0.0;         ///< m, max |xi - xi_ref| in xy (what the DCM law sees)
+  double rms_dcm_error = 0.0;         ///< m, RMS of the same over the walk
+  double max_step_adjustment = 0.0;   ///< m, max |dp| after clamping
+  std::vector<TouchdownRecord> touchdowns;
+  /// m, with a swing-foot disturbance: where the disturbed foot landed minus
+  /// where it was sent, along the target's heading (< 0: short); none without
+  /// a disturbance or when the robot fell before that touchdown.
+  std::optional<double> swing_touchdown_error_x;
+};
+
+}  // namespace dcmstress::episode

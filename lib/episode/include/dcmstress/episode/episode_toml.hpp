@@ -1,0 +1,24 @@
+#pragma once
+/// @file
+/// Episode files (TOML). Schema, with units and defaults, in
+/// campaigns/episode-example.toml; every key is optional except where noted,
+/// unknown keys are rejected with the nearest valid one.
+
+#include <filesystem>
+#include <string>
+
+#include "dcmstress/episode/episode_spec.hpp"
+
+namespace dcmstress::episode {
+
+/// Reads an episode file.
+/// @throws dcmstress::InputError naming the file, the line and the key.
+EpisodeSpec load_episode_spec(const std::filesystem::path& file);
+
+/// The same from TOML text; `file` names it in messages.
+EpisodeSpec parse_episode_spec(const std::string& toml_text, const std::filesystem::path& file);
+
+/// "SS" or "DS" to a support; throws InputError naming `where` otherwise.
+dcm::Support parse_support(const std::string& name, const std::string& where);
+
+}  // namespace dcmstress::episode

@@ -1,0 +1,52 @@
+#include "dcmstress/episode/episode_output.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "dcmstress/control/strategy.hpp"
+#include "dcmstress/io/text_file.hpp"
+
+namespace dcmstress::episode {
+namespace {
+
+nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+nlohmann::json summary_json(const EpisodeSpec& spec, const EpisodeResult& r) {
+  nlohmann::json j;
+  j["outcome"] = std::string(to_string(r.outcome));
+  j["reason"] = r.reason;
+  j["fall_time"] = r.fall_time ? nlohmann::json(*r.fall_time) : nlohmann::json(nullptr);
+  j["end_time"] = r.end_time;
+  j["steps_completed"] = r.steps_completed;
+  j["max_dcm_error"] = r.max_dcm_error;
+  j["rms_dcm_error"] = r.rms_dcm_error;
+  j["max_step_adjustment"] = r.max_step_adjustment;
+  if (r.swing_touchdown_error_x) j["swing_touchdown_error_x"] = *r.swing_touchdown_error_x;
+  j["touchdown_errors"] = nlohmann::json::array();
+  j["touchdowns"] = nlohmann::json::array();
+  for (const TouchdownRecord& td : r.touchdowns) {
+    j["touchdown_errors"].push_back(td.error());
+    j["touchdowns"].push_back(
+        {{"footstep", td.footstep}, {"t", td.t}, {"target", vec(td.p_W_target)}, {"landed", vec(td.p_W_landed)},
+         {"yaw_target", td.yaw_target}, {"yaw_landed", td.yaw_landed}});
+  }
+  j["strategy"] = control::strategy_name(spec.strategy);
+  j["gait"] = {{"steps", spec.gait.steps},       {"step_length", spec.gait.step_length},
+               {"step_lateral", spec.gait.step_lateral}, {"step_width", spec.step_width ? nlohmann::json(*spec.step_width) : nlohmann::json("robot stance")},
+               {"turn_rad", spec.gait.turn},      {"t_ss", spec.t_ss},
+               {"t_ds", spec.t_ds}};
+  return j;
+}
+
+void write_episode_outputs(const std::filesystem::path& out, const EpisodeSpec& spec, const EpisodeResult& result,
+                           const EpisodeRecorder& recorder) {
+  std::filesystem::create_directories(out);
+  io::write_file_atomically(out / "timeseries.csv", recorder.csv());
+  io::write_file_atomically(out / "summary.json", summary_json(spec, result).dump(2) + "\n");
+  io::write_file_atomically(out / "dcm.svg",
+                        recorder.figure_svg("DCM, " + control::strategy_name(spec.strategy) + ": " +
+                                            std::string(to_string(result.outcome)) + " (" + result.reason + ")"));
+}
+
+}  // namespace dcmstress::episode

@@ -1,0 +1,46 @@
+# lib/executor: running numbered tasks, whatever they are (it never names an
+# episode): a worker pool, shards, an append-only line journal, the rules of
+# output folders, manifest.json's build and host part, a progress line, the
+# signals that stop a run, and the optional MPI executor. May use lib/io,
+# lib/common, nlohmann/json and (the MPI part alone) MPI.
+add_library(dcmstress_executor STATIC
+  src/build_info.cpp
+  src/line_journal.cpp
+  src/manifest.cpp
+  src/mpi_launch.cpp
+  src/output_folder.cpp
+  src/progress_line.cpp
+  src/shard.cpp
+  src/signal_watcher.cpp
+  src/task_pool.cpp
+)
+add_library(dcmstress::executor ALIAS dcmstress_executor)
+target_include_directories(dcmstress_executor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+find_package(Threads REQUIRED)
+target_link_libraries(dcmstress_executor
+  PUBLIC dcmstress::common nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE dcmstress::io)
+
+# The MPI executor (mpi_run.hpp): the only code that sees MPI; without MPI,
+# mpi_run_unavailable.cpp tells the user this build has none.
+if(MPI_CXX_FOUND)
+  target_sources(dcmstress_executor PRIVATE src/mpi/mpi_run.cpp src/mpi/mpi_coordinator.cpp src/mpi/mpi_worker.cpp)
+  target_link_libraries(dcmstress_executor PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(dcmstress_executor PRIVATE src/mpi_run_unavailable.cpp)
+endif()
+
+# Build facts for manifest.json (build_info.hpp); the commit is read at configure time.
+find_package(Git QUIET)
+set(DCMSTRESS_GIT_COMMIT "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE DCMSTRESS_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET
+                  RESULT_VARIABLE git_status)
+  if(NOT git_status EQUAL 0)
+    set(DCMSTRESS_GIT_COMMIT "unknown")
+  endif()
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+set_source_files_properties(src/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
+  "DCMSTRESS_BUILD_VERSION=\"${PROJECT_VERSION}\";DCMSTRESS_BUILD_GIT_COMMIT=\"${DCMSTRESS_GIT_COMMIT}\";DCMSTRESS_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";DCMSTRESS_BUILD_CXX_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}\";DCMSTRESS_BUILD_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";DCMSTRESS_BUILD_BULLET_VERSION=\"${BULLET_VERSION}\"")

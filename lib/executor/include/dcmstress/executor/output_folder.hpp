@@ -1,0 +1,38 @@
+#pragma once
+/// @file
+/// The rules of an output folder, shared by every command that writes one
+/// (`run`, `merge`, `max-push`). A folder is identified by campaign.json,
+/// the resolved input: a command may continue (resume) the results of the
+/// same input, must be told (--force) to replace those of another, and never
+/// writes into a non-empty folder that holds no results. campaign.toml is
+/// the input file as given.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace dcmstress::executor {
+
+/// What to do with an output folder that already holds results.
+enum class ExistingResults {
+  Refuse,   ///< only an empty or missing folder is used
+  Resume,   ///< the same input's results are continued
+  Replace,  ///< the result files of whatever input is there are removed first
+};
+
+/// The files that commands write into output folders, which Replace removes
+/// (nothing else in the folder is touched).
+struct ResultFiles {
+  std::vector<std::string> names;         ///< exact file names
+  std::vector<std::string> svg_prefixes;  ///< and every <prefix>*.svg
+  bool contains(const std::filesystem::path& file) const;
+};
+
+/// Creates `out` or checks it may be used as `mode` says; then copies
+/// `input_file` to campaign.toml and writes `identity` to campaign.json.
+/// @throws dcmstress::InputError naming --out if it holds results it may not
+///   touch, or is not a folder.
+void prepare_output_folder(const std::filesystem::path& out, const std::string& identity,
+                           const std::filesystem::path& input_file, ExistingResults mode, const ResultFiles& files);
+
+}  // namespace dcmstress::executor

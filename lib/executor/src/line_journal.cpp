@@ -1,0 +1,46 @@
+#include "dcmstress/executor/line_journal.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <system_error>
+
+#include "dcmstress/input_error.hpp"
+#include "dcmstress/io/text_file.hpp"
+
+namespace dcmstress::executor {
+
+JournalRows split_journal(const std::string& text, std::string_view header, const std::filesystem::path& file,
+                          std::string_view mismatch) {
+  if (text.compare(0, header.size(), header) != 0) throw InputError(file.string() + ":1: " + std::string(mismatch));
+  JournalRows out;
+  std::size_t start = header.size();
+  for (std::size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1)
+    out.rows.emplace_back(text, start, end - start);
+  out.complete_length = start;
+  return out;
+}
+
+LineJournal::LineJournal(std::filesystem::path file, std::string header, std::string_view mismatch)
+    : file_(std::move(file)) {
+  if (std::filesystem::exists(file_) && std::filesystem::file_size(file_) > 0) {
+    JournalRows read = split_journal(io::read_text_file(file_), header, file_, mismatch);
+    previous_ = std::move(read.rows);
+    std::filesystem::resize_file(file_, read.complete_length);
+  }
+  fd_ = ::open(file_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::system_error(errno, std::generic_category(), "opening " + file_.string());
+  if (std::filesystem::file_size(file_) == 0) io::write_all(fd_, header, file_);
+}
+
+LineJournal::~LineJournal() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void LineJournal::append(std::string_view row) {
+  const std::lock_guard lock(mutex_);
+  io::write_all(fd_, row, file_);
+}
+
+}  // namespace dcmstress::executor

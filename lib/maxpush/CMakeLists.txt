@@ -1,0 +1,19 @@
+# lib/maxpush: `dcmstress max-push`, the largest recoverable push by
+# bisection per strategy, direction and push timing: its campaign files, the
+# search rule, the searches on a pool of threads, their journal, result
+# files and polar plot. May use lib/campaign (campaign files and episodes),
+# lib/episode, lib/executor and lib/io.
+add_library(dcmstress_maxpush STATIC
+  src/max_push_command.cpp
+  src/max_push_journal.cpp
+  src/max_push_output.cpp
+  src/max_push_runner.cpp
+  src/max_push_search.cpp
+  src/max_push_spec.cpp
+  src/max_push_toml.cpp
+)
+add_library(dcmstress::maxpush ALIAS dcmstress_maxpush)
+target_include_directories(dcmstress_maxpush PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dcmstress_maxpush
+  PUBLIC dcmstress::campaign dcmstress::episode dcmstress::executor dcmstress::io
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::URDFDOM)

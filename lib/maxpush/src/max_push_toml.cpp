@@ -1,0 +1,71 @@
+#include "dcmstress/maxpush/max_push_toml.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dcmstress/campaign/campaign_document.hpp"
+#include "dcmstress/input_error.hpp"
+#include "dcmstress/io/strict_toml_table.hpp"
+#include "dcmstress/io/text_file.hpp"
+
+namespace dcmstress::maxpush {
+namespace {
+
+constexpr double kMaxImpulse = 1e4;     // N s
+constexpr double kMaxPhases = 1000;     // instants of a phase
+constexpr double kMaxSearches = 1e6;
+
+std::size_t whole_number(io::StrictTomlTable& t, const char* key, double upper, const char* unit) {
+  const double v = t.number(key, 0, upper, unit);
+  if (v != std::floor(v)) t.error(key, "must be a whole number");
+  return static_cast<std::size_t>(v);
+}
+
+void read_max_push(io::StrictTomlTable t, MaxPushSpec& spec) {
+  ImpulseRange& r = spec.range;
+  if (t.has("min")) r.min = t.number("min", 0.0, kMaxImpulse, "N s", true);
+  if (t.has("max")) r.max = t.number("max", 0.0, kMaxImpulse, "N s", true);
+  if (r.max <= r.min) t.error(t.has("max") ? "max" : "min", "the range needs min < max (defaults: min 1, max 65 N s)");
+  if (t.has("tolerance")) r.tolerance = t.number("tolerance", 0.0, kMaxImpulse, "N s", true);
+  if (r.tolerance >= r.max - r.min) t.error("tolerance", "must be less than max - min");
+  if (t.has("ss_phases")) spec.ss_phases = whole_number(t, "ss_phases", kMaxPhases, "(instants of the single support)");
+  if (t.has("ds_phases")) spec.ds_phases = whole_number(t, "ds_phases", kMaxPhases, "(instants of the double support)");
+  if (t.has("phase_steps")) {
+    if (!spec.samples_phases()) t.error("phase_steps", "sampled only with ss_phases or ds_phases > 0");
+    const std::vector<double> steps = t.type("phase_steps") == toml::node_type::array
+                                          ? t.numbers("phase_steps", 1, 0, 10000, "(step index)")
+                                          : std::vector<double>{t.number("phase_steps", 0, 10000, "(step index)")};
+    for (double s : steps) {
+      if (s != std::floor(s)) t.error("phase_steps", "expected whole numbers (step indices)");
+      if (std::find(spec.phase_steps.begin(), spec.phase_steps.end(), static_cast<std::size_t>(s)) != spec.phase_steps.end())
+        t.error("phase_steps", "step " + std::to_string(static_cast<std::size_t>(s)) + " is listed twice");
+      spec.phase_steps.push_back(static_cast<std::size_t>(s));
+    }
+  }
+}
+
+}  // namespace
+
+MaxPushSpec parse_max_push_spec(const std::string& toml_text, const std::filesystem::path& file) {
+  MaxPushSpec spec;
+  const auto read = [&spec](io::StrictTomlTable& root) {
+    if (root.has("max_push"))
+      read_max_push(root.table("max_push", {"min", "max", "tolerance", "phase_steps", "ss_phases", "ds_phases"}), spec);
+  };
+  spec.campaign = campaign::read_campaign_document(io::parse_toml(toml_text, file), file, campaign::CampaignCommand::MaxPush, read);
+  for (const campaign::Parameter& p : spec.campaign.parameters) {
+    if (p.target == campaign::ParameterTarget::DirectionDeg) spec.directions = p.values();
+    if (p.target == campaign::ParameterTarget::Step && spec.phase_steps.empty())
+      spec.phase_steps = {static_cast<std::size_t>(p.values().front())};
+  }
+  plan_timings(spec);
+  if (static_cast<double>(search_count(spec)) > kMaxSearches)
+    throw InputError(file.string() + ": max_push: more than 1e6 searches (strategies x directions x push timings)");
+  return spec;
+}
+
+MaxPushSpec load_max_push_spec(const std::filesystem::path& file) {
+  return parse_max_push_spec(io::read_text_file(file), file);
+}
+
+}  // namespace dcmstress::maxpush

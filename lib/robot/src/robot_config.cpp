@@ -1,0 +1,121 @@
+#include "dcmstress/robot/robot_config.hpp"
+
+#include <numbers>
+
+#include <toml++/toml.h>
+
+#include "dcmstress/input_error.hpp"
+#include "dcmstress/io/strict_toml_table.hpp"
+#include "dcmstress/io/text_file.hpp"
+
+namespace dcmstress::robot {
+
+using io::StrictTomlTable;
+using io::parse_toml;
+namespace {
+
+// z of the cross product of (b - a) and (c - b).
+double turn(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  const Eigen::Vector2d u = b - a;
+  const Eigen::Vector2d w = c - b;
+  return u.x() * w.y() - u.y() * w.x();
+}
+
+// Strictly convex, counter-clockwise, with the sole frame origin strictly inside.
+bool convex_ccw_around_origin(const std::vector<Eigen::Vector2d>& polygon) {
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % n];
+    if (!(turn(a, b, polygon[(i + 2) % n]) > 0.0) || !(turn(a, b, Eigen::Vector2d::Zero()) > 0.0)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+FootConfig read_foot(StrictTomlTable table) {
+  FootConfig foot;
+  foot.link = table.string("link");
+  foot.sole_offset = table.vector<3>("sole_offset", -1.0, 1.0, "m");
+  foot.polygon = table.points("polygon", 3, -1.0, 1.0, "m");
+  if (!convex_ccw_around_origin(foot.polygon)) {
+    throw InputError(table.where("polygon") +
+                     ": the foot polygon must be convex, its vertices counter-clockwise seen from above, "
+                     "with the sole frame origin (the foot centre) strictly inside");
+  }
+  return foot;
+}
+
+}  // namespace
+
+RobotConfig parse_robot_config(const std::string& toml_text, const std::filesystem::path& file,
+                               const std::filesystem::path& folder) {
+  const toml::table document = parse_toml(toml_text, file);
+  StrictTomlTable root(document, file, "", {"name", "urdf", "feet", "stance", "step_limits", "controller", "sim"});
+
+  RobotConfig config;
+  config.folder = folder;
+  config.file = file;
+  config.name = root.string("name");
+  config.urdf = folder / root.string("urdf");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(config.urdf, ec)) {
+    throw InputError(root.where("urdf") + ": no such file " + config.urdf.string() +
+                     " (the URDF is named relative to the robot folder)");
+  }
+
+  StrictTomlTable feet = root.table("feet", {"virtual_foot", "left", "right"});
+  config.feet.virtual_foot = feet.vector<2>("virtual_foot", 0.0, 1.0, "m", true);
+  const StrictTomlTable::Keys foot_keys{"link", "sole_offset", "polygon"};
+  config.feet.left = read_foot(feet.table("left", foot_keys));
+  config.feet.right = read_foot(feet.table("right", foot_keys));
+
+  StrictTomlTable stance = root.table("stance", {"knee_bend", "com_height", "step_width", "left_knee", "right_knee", "posture"});
+  config.stance.knee_bend = stance.number("knee_bend", 0.0, std::numbers::pi, "rad");
+  config.stance.com_height = stance.number("com_height", 0.0, 3.0, "m", true);
+  config.stance.step_width = stance.number("step_width", 0.0, 2.0, "m", true);
+  config.stance.left_knee = stance.string("left_knee");
+  config.stance.right_knee = stance.string("right_knee");
+  config.stance.posture = stance.named_numbers("posture", -2.0 * std::numbers::pi, 2.0 * std::numbers::pi, "rad");
+
+  StrictTomlTable limits = root.table("step_limits", {"x", "y", "min_foot_distance"});
+  config.step_limits.max_dx = limits.number("x", 0.0, 1.0, "m", true);
+  config.step_limits.max_dy = limits.number("y", 0.0, 1.0, "m", true);
+  config.step_limits.min_foot_distance = limits.number("min_foot_distance", 0.0, 2.0, "m");
+
+  StrictTomlTable gains =
+      root.table("controller", {"torso_link", "k_xi", "swing_frequency", "torso_kp", "torso_kd", "posture_frequency"});
+  config.torso_link = gains.string("torso_link");
+  control::Gains& c = config.controller;
+  c.k_xi.setConstant(gains.number("k_xi", 0.0, 20.0, "1/s", true));
+  c.swing_frequency = gains.number("swing_frequency", 0.0, 200.0, "rad/s", true);
+  c.torso_kp = gains.number("torso_kp", 0.0, 1e4, "N m/rad", true);
+  c.torso_kd = gains.number("torso_kd", 0.0, 1e3, "N m s/rad");
+  c.posture_frequency = gains.number("posture_frequency", 0.0, 200.0, "rad/s", true);
+
+  StrictTomlTable sim = root.table("sim", {"foot_friction", "ground_friction", "foot_foot_collision",
+                                           "fall_pelvis_min_height", "fall_com_support_distance"});
+  config.sim.foot_friction = sim.number("foot_friction", 0.0, 5.0, "(dimensionless)");
+  config.sim.ground_friction = sim.number("ground_friction", 0.0, 5.0, "(dimensionless)");
+  config.sim.foot_foot_collision = sim.boolean("foot_foot_collision");
+  config.sim.fall.pelvis_min_height = sim.number("fall_pelvis_min_height", 0.0, 3.0, "m");
+  config.sim.fall.com_max_distance_to_support = sim.number("fall_com_support_distance", 0.0, 5.0, "m", true);
+  config.sim.foot_links = {config.feet.left.link, config.feet.right.link};
+  return config;
+}
+
+RobotConfig load_robot_config(const std::filesystem::path& robot_folder) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(robot_folder, ec)) {
+    throw InputError(robot_folder.string() + ": no such robot folder (expected a folder with robot.toml and a URDF)");
+  }
+  const std::filesystem::path file = robot_folder / "robot.toml";
+  std::error_code exists_error;
+  if (!std::filesystem::is_regular_file(file, exists_error)) {
+    throw InputError(file.string() + ": cannot read it (every robot folder needs a robot.toml)");
+  }
+  return parse_robot_config(io::read_text_file(file), file, robot_folder);
+}
+
+}  // namespace dcmstress::robot
