@@ -1,6 +1,9 @@
 add_library(dcmstress_catch_main STATIC catch_main.cpp)
 target_link_libraries(dcmstress_catch_main PUBLIC Catch2::Catch2)
 
+# Shared test helpers (tests/support/CMakeLists.txt), before the tests that link them.
+add_subdirectory(support)
+
 add_subdirectory(dcm)
 add_subdirectory(model)
 add_subdirectory(sim)
