@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "dcmstress/campaign/episode.hpp"
-#include "dcmstress/campaign/robot_assets.hpp"
 #include "dcmstress/control/walking_controller.hpp"
+#include "dcmstress/test/toro.hpp"
 
 namespace {
 
@@ -31,14 +31,14 @@ class StateRecorder : public campaign::EpisodeObserver {
 };
 
 void BM_ControllerTick(benchmark::State& state) {
-  const campaign::RobotAssets robot = campaign::load_robot_assets(DCMSTRESS_SOURCE_DIR "/robots/toro");
+  const test::RobotAssets& robot = test::toro_assets(DCMSTRESS_SOURCE_DIR);
   campaign::EpisodeSpec spec;
   spec.gait.steps = 4;
   StateRecorder recorder;
   campaign::run_episode(robot, spec, &recorder);
 
   const control::ControllerConfig config =
-      campaign::controller_config(robot.config, spec.t_ss, spec.t_ds, spec.strategy);
+      test::toro_controller_config(spec.t_ss, spec.t_ds, spec.strategy, DCMSTRESS_SOURCE_DIR);
   const dcm::FootstepPlan plan = campaign::episode_plan(robot, spec);
   std::size_t k = 0;
   std::unique_ptr<control::WalkingController> controller;

@@ -1,8 +1,8 @@
 // Cost of the controller's per-tick model work on TORO at the nominal stance
-// with a random velocity. Run with --benchmark_repetitions=10
-// --benchmark_report_aggregates_only=true and read the medians.
+// of robots/toro/robot.toml with a random velocity. Run with
+// --benchmark_repetitions=10 --benchmark_report_aggregates_only=true and read
+// the medians.
 
-#include <array>
 #include <random>
 
 #include <benchmark/benchmark.h>
@@ -10,35 +10,27 @@
 #include "dcmstress/model/center_of_mass.hpp"
 #include "dcmstress/model/dynamics.hpp"
 #include "dcmstress/model/kinematics.hpp"
-#include "dcmstress/model/stance.hpp"
 #include "dcmstress/model/update.hpp"
-#include "dcmstress/model/urdf_loader.hpp"
+#include "dcmstress/test/toro.hpp"
 
 namespace {
 
 using namespace dcmstress::model;
 
 struct MeasuredState {
-  MeasuredState() : model(load()), data(model), J_lsole(6, model.nv()), J_rsole(6, model.nv()),
-                    J_torso(6, model.nv()), J_com(3, model.nv()) {
+  MeasuredState()
+      : model(dcmstress::test::load_toro_model(DCMSTRESS_SOURCE_DIR)), data(model), J_lsole(6, model.nv()),
+        J_rsole(6, model.nv()), J_torso(6, model.nv()), J_com(3, model.nv()) {
     l_sole = *model.find_frame("l_sole");
     r_sole = *model.find_frame("r_sole");
     torso = *model.find_frame("torso");
-    q = nominal_stance(model, {l_sole, r_sole, *model.find_joint("l_knee"), *model.find_joint("r_knee"), 1.30, 0.226, {}});
+    q = dcmstress::test::toro_nominal_stance(model, DCMSTRESS_SOURCE_DIR);
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> unit(-0.5, 0.5);
     v.resize(model.nv());
     for (auto& x : v) {
       x = unit(rng);
     }
-  }
-
-  static Model load() {
-    Eigen::Isometry3d X_foot_sole = Eigen::Isometry3d::Identity();
-    X_foot_sole.translation() = Eigen::Vector3d(0.04, 0.0, -0.08);
-    const std::array<FrameSpec, 2> soles{FrameSpec{"l_sole", "l_foot", X_foot_sole},
-                                         FrameSpec{"r_sole", "r_foot", X_foot_sole}};
-    return build_model(DCMSTRESS_SOURCE_DIR "/robots/toro/toro.urdf", soles);
   }
 
   Model model;

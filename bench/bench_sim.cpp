@@ -14,7 +14,8 @@
 #include <stdexcept>
 
 #include "dcmstress/sim/simulator.hpp"
-#include "toro_fixture.hpp"
+#include "dcmstress/test/toro.hpp"
+#include "standing_controller.hpp"
 
 namespace {
 
@@ -26,10 +27,10 @@ constexpr int kRepetitions = 5;
 
 struct Toro {
   Toro()
-      : model(sim::test::load_toro_model(DCMSTRESS_SOURCE_DIR)),
-        urdf(urdf::parseURDFFile(std::filesystem::path(DCMSTRESS_SOURCE_DIR) / "robots/toro/toro.urdf")),
-        q_stance(sim::test::toro_nominal_stance(model)) {
-    if (!urdf) throw std::runtime_error("cannot parse robots/toro/toro.urdf");
+      : model(test::load_toro_model(DCMSTRESS_SOURCE_DIR)),
+        urdf(urdf::parseURDFFile(test::toro_urdf(DCMSTRESS_SOURCE_DIR).string())),
+        q_stance(test::toro_nominal_stance(model, DCMSTRESS_SOURCE_DIR)) {
+    if (!urdf) throw std::runtime_error("cannot parse " + test::toro_urdf(DCMSTRESS_SOURCE_DIR).string());
   }
   model::Model model;
   urdf::ModelInterfaceSharedPtr urdf;

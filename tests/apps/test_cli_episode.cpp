@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "run_cli.hpp"
+#include "dcmstress/test/cli_runner.hpp"
 
 using Catch::Matchers::Contains;
 using dcmstress::test::run_cli;

@@ -3,7 +3,7 @@
 #include <sstream>
 #include <vector>
 
-#include "run_cli.hpp"
+#include "dcmstress/test/cli_runner.hpp"
 
 using dcmstress::test::run_cli;
 using dcmstress::test::write_file;

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "run_cli.hpp"
+#include "dcmstress/test/cli_runner.hpp"
 
 using dcmstress::test::run_cli;
 using dcmstress::test::write_file;

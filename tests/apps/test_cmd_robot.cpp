@@ -1,50 +1,29 @@
 // `dcmstress robot info|check`, run as a user would: exit status, stdout, stderr.
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <catch2/catch.hpp>
 
+#include "dcmstress/test/cli_runner.hpp"
+
 using Catch::Matchers::Contains;
+using dcmstress::test::read_file;
+using dcmstress::test::run_cli;
+using dcmstress::test::scratch_dir;
 
 namespace {
 
-struct Run {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-Run dcmstress(const std::string& arguments) {
-  const auto dir = std::filesystem::temp_directory_path();
-  const auto out = dir / "dcmstress_test_cmd_robot.out";
-  const auto err = dir / "dcmstress_test_cmd_robot.err";
-  const std::string command = std::string(DCMSTRESS_EXE) + " " + arguments + " >" + out.string() + " 2>" + err.string();
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read(out), read(err)};
-}
-
 // A copy of robots/toro whose `file` has its first `from` replaced by `to`.
 std::filesystem::path broken_toro(const std::string& file, const std::string& from, const std::string& to) {
-  const auto folder = std::filesystem::temp_directory_path() / "dcmstress_test_broken_robot";
+  const auto folder = scratch_dir() / "broken_robot";
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   for (const char* name : {"robot.toml", "toro.urdf"}) {
     std::filesystem::copy_file(std::filesystem::path("robots/toro") / name, folder / name);
   }
-  std::string text = read(folder / file);
+  std::string text = read_file(folder / file);
   const auto at = text.find(from);
   REQUIRE(at != std::string::npos);
   std::ofstream(folder / file) << text.replace(at, from.size(), to);
@@ -54,14 +33,14 @@ std::filesystem::path broken_toro(const std::string& file, const std::string& fr
 }  // namespace
 
 TEST_CASE("robot info prints the model summary") {
-  const Run run = dcmstress("robot info robots/toro");
+  const auto run = run_cli("robot info robots/toro");
   CHECK(run.status == 0);
   CHECK_THAT(run.out, Contains("total mass    76.40 kg") && Contains("joints        27") &&
                           Contains("CoM height 0.925") && Contains("0.190 m x 0.095 m") && Contains("l_ankle_pitch"));
 }
 
 TEST_CASE("robot check accepts TORO") {
-  const Run run = dcmstress("robot check robots/toro");
+  const auto run = run_cli("robot check robots/toro");
   CHECK(run.status == 0);
   CHECK_THAT(run.out, Contains("robots/toro: OK"));
 }
@@ -77,7 +56,7 @@ TEST_CASE("robot check rejects a malformed robot folder with exit status 2 and t
       Case{"robot.toml", "link = \"r_foot\"", "link = \"r_fot\"", "feet.right.link: the URDF"},
       Case{"robot.toml", "torso_kp", "torso_kpp", "controller.torso_kpp: unknown key (did you mean 'torso_kp'?"});
   CAPTURE(c.file, c.to);
-  const Run run = dcmstress("robot check " + broken_toro(c.file, c.from, c.to).string());
+  const auto run = run_cli("robot check " + broken_toro(c.file, c.from, c.to).string());
   CHECK(run.status == 2);
   CHECK_THAT(run.err, Contains(c.file) && Contains(c.message));
   CHECK(run.out.empty());

@@ -2,6 +2,7 @@
 
 #include "dcmstress/dcm/footstep_sensitivity.hpp"
 #include "dcmstress/dcm/reference_generator.hpp"
+#include "dcmstress/test/finite_difference.hpp"
 #include "example_plan.hpp"
 
 using namespace dcmstress::dcm;
@@ -13,19 +14,16 @@ namespace {
 /// 3-vector derivative so that its off-axis components can be checked as well.
 Eigen::Vector3d dcm_derivative(const Timing& timing, const FootstepPlan& plan, const Phase& phase, std::size_t k,
                                int axis) {
-  const double h = 1e-5;
   ReferenceGenerator gen(timing, 16);
   FootstepPlan moved = plan;
-  Footstep f = plan[k];
-  f.p_W[axis] += h;
-  moved.replace(k, f);
-  gen.update(moved);
-  const Eigen::Vector3d plus = gen.evaluate(phase).xi_W;
-  f.p_W[axis] -= 2 * h;
-  moved.replace(k, f);
-  gen.update(moved);
-  const Eigen::Vector3d minus = gen.evaluate(phase).xi_W;
-  return (plus - minus) / (2 * h);
+  const auto dcm_with_footstep_moved = [&](double s) {
+    Footstep f = plan[k];
+    f.p_W[axis] += s;
+    moved.replace(k, f);
+    gen.update(moved);
+    return gen.evaluate(phase).xi_W;
+  };
+  return dcmstress::test::central_difference(dcm_with_footstep_moved, 1e-5);
 }
 
 }  // namespace

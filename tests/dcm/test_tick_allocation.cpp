@@ -1,43 +1,28 @@
-// Every control-tick call of lib/dcm, run with a counting global operator new
-// and Eigen's malloc guard: a tick must allocate nothing.
+// Every control-tick call of lib/dcm, run with tests/support's allocation
+// counter (every operator new and malloc) and Eigen's malloc guard: a tick
+// must allocate nothing.
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <cmath>
+#include <optional>
+#include <vector>
 
 #include "dcmstress/dcm/ankle_set.hpp"
 #include "dcmstress/dcm/reference_generator.hpp"
 #include "dcmstress/dcm/step_adjuster.hpp"
 #include "dcmstress/dcm/stumble.hpp"
 #include "dcmstress/dcm/tracking.hpp"
+#include "dcmstress/test/allocation_counter.hpp"
 #include "example_plan.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) {
-    return p;
-  }
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace dcmstress::dcm;
 
 TEST_CASE("the counting operator new sees allocations") {
-  const long before = g_allocations.load();
+  const dcmstress::test::AllocationScope allocations;
   auto* p = new std::vector<int>(100);
   delete p;
-  CHECK(g_allocations.load() - before >= 2);
+  CHECK(allocations.count() >= (dcmstress::test::kAllocationCounting ? 2 : 0));
 }
 
 TEST_CASE("a whole control tick of lib/dcm allocates nothing") {
@@ -52,7 +37,7 @@ TEST_CASE("a whole control tick of lib/dcm allocates nothing") {
   const double b = planned.coefficients().b();
   double checksum = 0.0;
 
-  const long before = g_allocations.load();
+  const dcmstress::test::AllocationScope scope;
   Eigen::internal::set_is_malloc_allowed(false);
   for (double t = -0.1; t < planned.duration() + 0.2; t += 0.001) {
     const Phase phase = planned.phase(t);
@@ -74,7 +59,7 @@ TEST_CASE("a whole control tick of lib/dcm allocates nothing") {
   land_footstep(plan, 3, plan[3].p_W + Eigen::Vector3d(-0.1, 0.02, 0.0));
   planned.update(plan);
   Eigen::internal::set_is_malloc_allowed(true);
-  const long allocations = g_allocations.load() - before;
+  const long allocations = scope.count();
 
   CHECK(allocations == 0);
   CHECK(std::isfinite(checksum));

@@ -5,10 +5,14 @@
 #include <catch2/catch.hpp>
 
 #include "dcmstress/model/center_of_mass.hpp"
+#include "dcmstress/model/configuration.hpp"
 #include "dcmstress/model/kinematics.hpp"
-#include "toro_fixture.hpp"
+#include "dcmstress/test/finite_difference.hpp"
+#include "dcmstress/test/random_state.hpp"
+#include "dcmstress/test/toro.hpp"
 
 using namespace dcmstress::model;
+namespace test = dcmstress::test;
 
 namespace {
 
@@ -21,7 +25,7 @@ Eigen::Vector3d com_at(const Model& model, Data& data, const Eigen::VectorXd& q)
 }  // namespace
 
 TEST_CASE("the CoM of the straight robot is 1.006 m above its soles") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   Data data(model);
   const Eigen::Vector3d p_W_com = com_at(model, data, neutral_configuration(model));
   const double sole_z = frame_pose(model, data, *model.find_frame("l_sole")).translation().z();
@@ -30,7 +34,7 @@ TEST_CASE("the CoM of the straight robot is 1.006 m above its soles") {
 }
 
 TEST_CASE("the CoM Jacobian agrees with central differences of the CoM") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   Data data(model);
   Data data_fd(model);
   Eigen::MatrixXd J_com(3, model.nv());
@@ -41,18 +45,14 @@ TEST_CASE("the CoM Jacobian agrees with central differences of the CoM") {
     const Eigen::VectorXd q = test::random_configuration(model, rng);
     com_at(model, data, q);
     com_jacobian(model, data, J_com);
-    for (int k = 0; k < model.nv(); ++k) {
-      const Eigen::VectorXd e = Eigen::VectorXd::Unit(model.nv(), k);
-      const Eigen::Vector3d plus = com_at(model, data_fd, test::displaced(model, q, e, h));
-      const Eigen::Vector3d minus = com_at(model, data_fd, test::displaced(model, q, e, -h));
-      worst = std::max(worst, (J_com.col(k) - (plus - minus) / (2.0 * h)).cwiseAbs().maxCoeff());
-    }
+    const auto com = [&](const Eigen::VectorXd& q_fd) { return com_at(model, data_fd, q_fd); };
+    worst = std::max(worst, test::jacobian_error(model, q, J_com, com, h));
   }
   CHECK(worst < 1e-6);
 }
 
 TEST_CASE("com_velocity is J_W_com v") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   Data data(model);
   Eigen::MatrixXd J_com(3, model.nv());
   std::mt19937 rng(6);

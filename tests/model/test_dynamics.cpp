@@ -7,9 +7,12 @@
 #include "dcmstress/model/center_of_mass.hpp"
 #include "dcmstress/model/dynamics.hpp"
 #include "dcmstress/model/kinematics.hpp"
-#include "toro_fixture.hpp"
+#include "dcmstress/test/finite_difference.hpp"
+#include "dcmstress/test/random_state.hpp"
+#include "dcmstress/test/toro.hpp"
 
 using namespace dcmstress::model;
+namespace test = dcmstress::test;
 
 namespace {
 
@@ -54,7 +57,7 @@ BodyMotion body_motion(const Model& model, const Eigen::VectorXd& q, const Eigen
 }  // namespace
 
 TEST_CASE("the gravity vector is the derivative of the potential energy") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   Data data(model);
   Data data_fd(model);
   std::mt19937 rng(7);
@@ -65,18 +68,14 @@ TEST_CASE("the gravity vector is the derivative of the potential energy") {
     forward_kinematics(model, data, q);
     center_of_mass(model, data);
     generalized_gravity(model, data);
-    for (int k = 0; k < model.nv(); ++k) {
-      const Eigen::VectorXd e = Eigen::VectorXd::Unit(model.nv(), k);
-      const double dU = (potential_at(model, data_fd, test::displaced(model, q, e, h)) -
-                         potential_at(model, data_fd, test::displaced(model, q, e, -h))) / (2.0 * h);
-      worst = std::max(worst, std::abs(data.g[k] - dU));
-    }
+    const auto potential = [&](const Eigen::VectorXd& q_fd) { return potential_at(model, data_fd, q_fd); };
+    worst = std::max(worst, test::jacobian_error(model, q, data.g.transpose(), potential, h));
   }
   CHECK(worst < 1e-5);  // N or N m; the base force is m g = 749 N
 }
 
 TEST_CASE("the mass matrix is symmetric positive definite and gives the kinetic energy") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   Data data(model);
   std::mt19937 rng(8);
   for (int sample = 0; sample < 20; ++sample) {
@@ -94,7 +93,7 @@ TEST_CASE("the mass matrix is symmetric positive definite and gives the kinetic 
 }
 
 TEST_CASE("the centroidal momentum agrees with the sum over the bodies") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   Data data(model);
   std::mt19937 rng(9);
   for (int sample = 0; sample < 20; ++sample) {
@@ -111,7 +110,7 @@ TEST_CASE("the centroidal momentum agrees with the sum over the bodies") {
 }
 
 TEST_CASE("inverse dynamics is M vdot + h, and h is g at rest") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   Data data(model);
   std::mt19937 rng(11);
   for (int sample = 0; sample < 20; ++sample) {
@@ -133,7 +132,7 @@ TEST_CASE("inverse dynamics is M vdot + h, and h is g at rest") {
 
 TEST_CASE("the velocity terms of h do no work beyond the change of the kinetic energy") {
   // With vdot = 0 along q(t) = q (+) v t: dT/dt = v' (h - g) = v' Mdot v / 2.
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   Data data(model);
   Data data_fd(model);
   std::mt19937 rng(12);
@@ -145,18 +144,18 @@ TEST_CASE("the velocity terms of h do no work beyond the change of the kinetic e
     center_of_mass(model, data);
     generalized_gravity(model, data);
     nonlinear_effects(model, data);
-    forward_kinematics(model, data_fd, test::displaced(model, q, v, eps));
-    mass_matrix(model, data_fd);
-    const double T_plus = 0.5 * v.dot(data_fd.M * v);
-    forward_kinematics(model, data_fd, test::displaced(model, q, v, -eps));
-    mass_matrix(model, data_fd);
-    const double T_minus = 0.5 * v.dot(data_fd.M * v);
-    CHECK(v.dot(data.h - data.g) == Approx((T_plus - T_minus) / (2.0 * eps)).epsilon(1e-6).margin(1e-6));
+    const auto kinetic_energy = [&](const Eigen::VectorXd& q_fd) {
+      forward_kinematics(model, data_fd, q_fd);
+      mass_matrix(model, data_fd);
+      return 0.5 * v.dot(data_fd.M * v);
+    };
+    const double T_dot = test::directional_derivative(model, q, v, kinetic_energy, eps);
+    CHECK(v.dot(data.h - data.g) == Approx(T_dot).epsilon(1e-6).margin(1e-6));
   }
 }
 
 TEST_CASE("the base rows of h are the rate of change of the linear momentum plus m g") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   Data data(model);
   Data data_fd(model);
   Eigen::MatrixXd J_com(3, model.nv());
@@ -167,20 +166,20 @@ TEST_CASE("the base rows of h are the rate of change of the linear momentum plus
     const Eigen::VectorXd v = test::random_velocity(model, rng);
     forward_kinematics(model, data, q, v);
     nonlinear_effects(model, data);
-    const auto com_velocity_at = [&](double t) {
-      forward_kinematics(model, data_fd, test::displaced(model, q, v, t));
+    const auto com_velocity_at = [&](const Eigen::VectorXd& q_fd) {
+      forward_kinematics(model, data_fd, q_fd);
       center_of_mass(model, data_fd);
       com_jacobian(model, data_fd, J_com);
       return (J_com * v).eval();
     };
-    const Eigen::Vector3d a_com = (com_velocity_at(eps) - com_velocity_at(-eps)) / (2.0 * eps);
+    const Eigen::Vector3d a_com = test::directional_derivative(model, q, v, com_velocity_at, eps);
     const Eigen::Vector3d expected = model.total_mass() * (a_com + Eigen::Vector3d(0.0, 0.0, kGravity));
     CHECK((data.h.head<3>() - expected).cwiseAbs().maxCoeff() < 1e-5);
   }
 }
 
 TEST_CASE("frame_acceleration is J vdot + Jdot v") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   Data data(model);
   Data data_fd(model);
   Eigen::MatrixXd J(6, model.nv());
@@ -194,15 +193,15 @@ TEST_CASE("frame_acceleration is J vdot + Jdot v") {
     forward_kinematics(model, data, q, v);
     inverse_dynamics(model, data, vdot);
     for (FrameId frame = 0; frame < model.frames().size(); ++frame) {
-      const auto velocity_at = [&](double t) {
-        forward_kinematics(model, data_fd, test::displaced(model, q, v, t));
+      const auto velocity_at = [&](const Eigen::VectorXd& q_fd) {
+        forward_kinematics(model, data_fd, q_fd);
         frame_jacobian(model, data_fd, frame, J);
         return (J * v).eval();
       };
       forward_kinematics(model, data_fd, q);
       frame_jacobian(model, data_fd, frame, J);
       const Vector6d J_vdot = J * vdot;
-      const Vector6d Jdot_v = (velocity_at(eps) - velocity_at(-eps)) / (2.0 * eps);
+      const Vector6d Jdot_v = test::directional_derivative(model, q, v, velocity_at, eps);
       const Vector6d expected = J_vdot + Jdot_v;
       worst = std::max(worst, (frame_acceleration(model, data, frame) - expected).cwiseAbs().maxCoeff());
     }

@@ -4,13 +4,17 @@
 
 #include <catch2/catch.hpp>
 
+#include "dcmstress/model/configuration.hpp"
 #include "dcmstress/model/kinematics.hpp"
-#include "toro_fixture.hpp"
+#include "dcmstress/test/finite_difference.hpp"
+#include "dcmstress/test/random_state.hpp"
+#include "dcmstress/test/toro.hpp"
 
 using namespace dcmstress::model;
+namespace test = dcmstress::test;
 
 TEST_CASE("with all joints at zero TORO stands straight with its soles 1.1455 m below the pelvis") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   Data data(model);
   forward_kinematics(model, data, neutral_configuration(model));
   const Eigen::Isometry3d X_W_lsole = frame_pose(model, data, *model.find_frame("l_sole"));
@@ -23,10 +27,9 @@ TEST_CASE("with all joints at zero TORO stands straight with its soles 1.1455 m 
 }
 
 TEST_CASE("every frame Jacobian agrees with central differences of forward kinematics") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   Data data(model);
-  Data data_plus(model);
-  Data data_minus(model);
+  Data data_fd(model);
   Eigen::MatrixXd J(6, model.nv());
   std::mt19937 rng(3);
   constexpr double h = 1e-6;
@@ -36,24 +39,18 @@ TEST_CASE("every frame Jacobian agrees with central differences of forward kinem
     forward_kinematics(model, data, q);
     for (FrameId frame = 0; frame < model.frames().size(); ++frame) {
       frame_jacobian(model, data, frame, J);
-      for (int k = 0; k < model.nv(); ++k) {
-        const Eigen::VectorXd e = Eigen::VectorXd::Unit(model.nv(), k);
-        forward_kinematics(model, data_plus, test::displaced(model, q, e, h));
-        forward_kinematics(model, data_minus, test::displaced(model, q, e, -h));
-        const Eigen::Isometry3d X_plus = frame_pose(model, data_plus, frame);
-        const Eigen::Isometry3d X_minus = frame_pose(model, data_minus, frame);
-        Eigen::Matrix<double, 6, 1> column;
-        column.head<3>() = (X_plus.translation() - X_minus.translation()) / (2.0 * h);
-        column.tail<3>() = test::angular_difference(X_plus.linear(), X_minus.linear(), h);
-        worst = std::max(worst, (J.col(k) - column).cwiseAbs().maxCoeff());
-      }
+      const auto pose = [&](const Eigen::VectorXd& q_fd) {
+        forward_kinematics(model, data_fd, q_fd);
+        return frame_pose(model, data_fd, frame);
+      };
+      worst = std::max(worst, test::jacobian_error(model, q, J, pose, h));
     }
   }
   CHECK(worst < 1e-6);
 }
 
 TEST_CASE("frame_velocity is J_W_frame v") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   Data data(model);
   Eigen::MatrixXd J(6, model.nv());
   std::mt19937 rng(4);

@@ -1,13 +1,11 @@
 // The per-tick calls of lib/model allocate nothing. This executable compiles
 // the lib/model sources itself with EIGEN_RUNTIME_NO_MALLOC and assertions on
 // (tests/model/CMakeLists.txt), so any Eigen heap allocation aborts, and it
-// replaces the global operator new with a counting one for the rest (not
-// under AddressSanitizer, which owns operator new; there Eigen's guard alone
-// checks).
+// links the allocation counter of tests/support, which counts every
+// operator new and malloc (not under AddressSanitizer, which owns the
+// allocator; there Eigen's guard alone checks).
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <cmath>
 #include <random>
 
 #include <catch2/catch.hpp>
@@ -17,48 +15,15 @@
 #include "dcmstress/model/dynamics.hpp"
 #include "dcmstress/model/kinematics.hpp"
 #include "dcmstress/model/update.hpp"
-#include "toro_fixture.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kCountingNew = false;
-#else
-constexpr bool kCountingNew = true;
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) {
-    return p;
-  }
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void* operator new(std::size_t size, std::align_val_t alignment) {
-  ++g_allocations;
-  const auto a = static_cast<std::size_t>(alignment);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) {
-    return p;
-  }
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size, std::align_val_t alignment) { return ::operator new(size, alignment); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-#endif
+#include "dcmstress/test/allocation_counter.hpp"
+#include "dcmstress/test/random_state.hpp"
+#include "dcmstress/test/toro.hpp"
 
 using namespace dcmstress::model;
+namespace test = dcmstress::test;
 
 TEST_CASE("a control tick of the model allocates nothing") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   Data data(model);
   std::mt19937 rng(10);
   const Eigen::VectorXd q = test::random_configuration(model, rng);
@@ -70,7 +35,7 @@ TEST_CASE("a control tick of the model allocates nothing") {
   const FrameId torso = *model.find_frame("torso");
   double sink = 0.0;
 
-  const long before = g_allocations.load();
+  const test::AllocationScope allocations;
   Eigen::internal::set_is_malloc_allowed(false);
   update(model, data, q, v);
   frame_jacobian(model, data, l_sole, J_sole);
@@ -86,7 +51,7 @@ TEST_CASE("a control tick of the model allocates nothing") {
   inverse_dynamics(model, data, v);
   integrate(model, q, v, 1e-3, q_next);
   Eigen::internal::set_is_malloc_allowed(true);
-  const long during = g_allocations.load() - before;
+  const long during = allocations.count();
 
   CHECK(during == 0);
   CHECK(std::isfinite(sink));
@@ -94,9 +59,9 @@ TEST_CASE("a control tick of the model allocates nothing") {
 }
 
 TEST_CASE("the allocation guards are live in this executable") {
-  const long before = g_allocations.load();
+  const test::AllocationScope allocations;
   int* volatile probe = new int(3);
-  CHECK(g_allocations.load() == before + (kCountingNew ? 1 : 0));
+  CHECK(allocations.count() == (test::kAllocationCounting ? 1 : 0));
   delete probe;
 #ifndef EIGEN_RUNTIME_NO_MALLOC
   FAIL("EIGEN_RUNTIME_NO_MALLOC is not defined");

@@ -2,11 +2,13 @@
 
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/model/center_of_mass.hpp"
+#include "dcmstress/model/configuration.hpp"
 #include "dcmstress/model/kinematics.hpp"
 #include "dcmstress/model/stance.hpp"
-#include "toro_fixture.hpp"
+#include "dcmstress/test/toro.hpp"
 
 using namespace dcmstress::model;
+namespace test = dcmstress::test;
 
 namespace {
 
@@ -18,7 +20,7 @@ StanceSpec toro_stance(const Model& model, double knee_bend, double step_width) 
 }  // namespace
 
 TEST_CASE("the nominal stance puts both soles flat on z = 0 where the stance says") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   const auto [knee_bend, step_width] = GENERATE(table<double, double>({{1.30, 0.226}, {0.6, 0.20}, {1.0, 0.26}}));
   CAPTURE(knee_bend, step_width);
   const StanceSpec spec = toro_stance(model, knee_bend, step_width);
@@ -46,7 +48,7 @@ TEST_CASE("the nominal stance puts both soles flat on z = 0 where the stance say
 }
 
 TEST_CASE("TORO's nominal stance of robot.toml puts the CoM at the DCM height") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   const Eigen::VectorXd q = nominal_stance(model, toro_stance(model, 1.30, 0.226));
   Data data(model);
   forward_kinematics(model, data, q);
@@ -55,7 +57,7 @@ TEST_CASE("TORO's nominal stance of robot.toml puts the CoM at the DCM height") 
 }
 
 TEST_CASE("the posture sets joints off the legs") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   StanceSpec spec = toro_stance(model, 1.30, 0.226);
   const int elbow = *model.find_joint("l_arm_j4");
   spec.posture = {{elbow, 0.3}};
@@ -69,13 +71,13 @@ TEST_CASE("the posture sets joints off the legs") {
 }
 
 TEST_CASE("a posture joint on a leg is an InputError") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   StanceSpec spec = toro_stance(model, 1.30, 0.226);
   spec.posture = {{*model.find_joint("r_hip_pitch"), 0.3}};
   CHECK_THROWS_WITH(nominal_stance(model, spec), Catch::Matchers::Contains("posture joint 'r_hip_pitch' is on a leg"));
 }
 
 TEST_CASE("an unreachable stance is an InputError") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   CHECK_THROWS_AS(nominal_stance(model, toro_stance(model, 0.3, 3.0)), dcmstress::InputError);
 }

@@ -8,13 +8,14 @@
 
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/model/urdf_loader.hpp"
-#include "toro_fixture.hpp"
+#include "dcmstress/test/toro.hpp"
 
 using namespace dcmstress::model;
+namespace test = dcmstress::test;
 using dcmstress::test::input_error_message;
 
 TEST_CASE("TORO has 27 joints in the shared depth-first, name-sorted order") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   CHECK(model.n_joints() == 27);
   CHECK(model.nq() == 34);
   CHECK(model.nv() == 33);
@@ -32,11 +33,11 @@ TEST_CASE("TORO has 27 joints in the shared depth-first, name-sorted order") {
 }
 
 TEST_CASE("TORO weighs 76.4 kg") {
-  CHECK(test::load_toro().total_mass() == Approx(76.4).margin(0.1));
+  CHECK(test::load_toro_model().total_mass() == Approx(76.4).margin(0.1));
 }
 
 TEST_CASE("joint limits come from the URDF, the left hip roll mirrors the right") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   const JointLimits& knee = model.joint_limits()[static_cast<std::size_t>(*model.find_joint("l_knee"))];
   CHECK(knee.lower == Approx(0.2));
   CHECK(knee.upper == Approx(1.833));
@@ -51,7 +52,7 @@ TEST_CASE("joint limits come from the URDF, the left hip roll mirrors the right"
 }
 
 TEST_CASE("every URDF link and every operational frame is a frame") {
-  const Model model = test::load_toro();
+  const Model model = test::load_toro_model();
   CHECK(model.frames().size() == 28 + 2);
   REQUIRE(model.find_frame("l_sole"));
   const Frame& sole = model.frames()[*model.find_frame("l_sole")];

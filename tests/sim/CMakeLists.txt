@@ -11,6 +11,9 @@ target_include_directories(test_sim_robot_description PRIVATE ${SIM_PRIVATE})
 find_package(Threads REQUIRED)
 dcmstress_test(test_sim_simulator SOURCES test_simulator.cpp LIBS dcmstress::sim Threads::Threads LABELS unit)
 
-# TORO against lib/model (tests only: lib/sim itself does not use lib/model).
-dcmstress_test(test_sim_toro_vs_model SOURCES test_toro_vs_model.cpp LIBS dcmstress::sim dcmstress::model LABELS sim)
-dcmstress_test(test_sim_toro_episodes SOURCES test_toro_episodes.cpp LIBS dcmstress::sim dcmstress::model LABELS sim)
+# TORO against lib/model (tests only: lib/sim itself does not use lib/model);
+# TORO from robots/toro through tests/support.
+dcmstress_test(test_sim_toro_vs_model SOURCES test_toro_vs_model.cpp
+  LIBS dcmstress::sim dcmstress::model dcmstress::test_toro LABELS sim)
+dcmstress_test(test_sim_toro_episodes SOURCES test_toro_episodes.cpp
+  LIBS dcmstress::sim dcmstress::model dcmstress::test_toro LABELS sim)

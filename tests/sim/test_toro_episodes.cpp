@@ -5,12 +5,13 @@
 #include <vector>
 
 #include "dcmstress/sim/simulator.hpp"
-#include "toro_fixture.hpp"
+#include "dcmstress/test/toro.hpp"
+#include "standing_controller.hpp"
 #include "urdf_fixture.hpp"
 
 using namespace dcmstress;
-using sim::test::kToro;
-using sim::test::load_toro_model;
+using test::load_toro_model;
+using test::toro_urdf;
 using sim::test::load_urdf;
 
 namespace {
@@ -22,7 +23,7 @@ struct Episode {
 /// Stands TORO at the nominal stance for `steps` ticks of `config.dt`.
 Episode stand(const model::Model& model, sim::Simulator& simulator, int steps,
               const std::vector<sim::LinkForce>& forces = {}) {
-  const Eigen::VectorXd q0 = sim::test::toro_nominal_stance(model);
+  const Eigen::VectorXd q0 = test::toro_nominal_stance(model);
   simulator.reset(q0, Eigen::VectorXd::Zero(model.nv()));
   for (const sim::LinkForce& f : forces) simulator.add_link_force(f);
   sim::test::StandingController controller(model, q0, simulator.config().dt);
@@ -50,8 +51,8 @@ TEST_CASE("TORO stands 10 s on both feet; the feet slip less than 2 mm", "[sim][
   sim::SimConfig config;
   config.foot_foot_collision = GENERATE(false, true);  // robots/toro/robot.toml: true
   CAPTURE(config.foot_foot_collision);
-  sim::Simulator simulator(*load_urdf(kToro), config);
-  const Eigen::VectorXd q0 = sim::test::toro_nominal_stance(model);
+  sim::Simulator simulator(*load_urdf(toro_urdf()), config);
+  const Eigen::VectorXd q0 = test::toro_nominal_stance(model);
   simulator.reset(q0, Eigen::VectorXd::Zero(model.nv()));
   const Eigen::Vector3d p_W_lfoot0 = simulator.link_pose("l_foot").translation();
   const Eigen::Vector3d p_W_rfoot0 = simulator.link_pose("r_foot").translation();
@@ -82,8 +83,8 @@ TEST_CASE("TORO in the air, gravity off: a push changes the momentum by its impu
   const model::Model model = load_toro_model();
   sim::SimConfig config;
   config.gravity_W.setZero();
-  sim::Simulator simulator(*load_urdf(kToro), config);
-  Eigen::VectorXd q0 = sim::test::toro_nominal_stance(model);
+  sim::Simulator simulator(*load_urdf(toro_urdf()), config);
+  Eigen::VectorXd q0 = test::toro_nominal_stance(model);
   q0[2] += 2.0;
   const auto [link, impulse, duration] = GENERATE(table<std::string, Eigen::Vector3d, double>({
       {"torso", Eigen::Vector3d(60.0, 20.0, 0.0), 0.1},  // a push on the trunk
@@ -107,7 +108,7 @@ TEST_CASE("TORO in the air, gravity off: a push changes the momentum by its impu
 
 TEST_CASE("TORO: a hard push fells the standing robot and the reason is recorded", "[sim][toro]") {
   const model::Model model = load_toro_model();
-  sim::Simulator simulator(*load_urdf(kToro), sim::SimConfig{});
+  sim::Simulator simulator(*load_urdf(toro_urdf()), sim::SimConfig{});
   stand(model, simulator, 3000,
         {sim::LinkForce::from_impulse("torso", Eigen::Vector3d(0.0, 0.0, 0.2), Eigen::Vector3d(150.0, 0.0, 0.0), 0.5,
                                       0.1)});
@@ -118,7 +119,7 @@ TEST_CASE("TORO: a hard push fells the standing robot and the reason is recorded
 
 TEST_CASE("TORO: two episodes with the same inputs are bit-identical", "[sim][toro]") {
   const model::Model model = load_toro_model();
-  const auto urdf = load_urdf(kToro);
+  const auto urdf = load_urdf(toro_urdf());
   const std::vector<sim::LinkForce> push{
       sim::LinkForce::from_impulse("torso", Eigen::Vector3d(0.0, 0.05, 0.2), Eigen::Vector3d(8.0, 4.0, 0.0), 0.3, 0.1)};
   sim::Simulator first(*urdf, sim::SimConfig{});
@@ -138,9 +139,9 @@ TEST_CASE("TORO: two episodes with the same inputs are bit-identical", "[sim][to
 
 TEST_CASE("TORO: the feet collide with each other only when configured to", "[sim][toro]") {
   const model::Model model = load_toro_model();
-  const auto urdf = load_urdf(kToro);
+  const auto urdf = load_urdf(toro_urdf());
   const int hip_roll = *model.find_joint("l_hip_roll");
-  const Eigen::VectorXd q0 = sim::test::toro_nominal_stance(model) + 2.0 * Eigen::VectorXd::Unit(model.nq(), 2);
+  const Eigen::VectorXd q0 = test::toro_nominal_stance(model) + 2.0 * Eigen::VectorXd::Unit(model.nq(), 2);
   const auto left_foot_y_after_swing_inwards = [&](bool foot_foot_collision) {
     sim::SimConfig config;
     config.fixed_base = true;

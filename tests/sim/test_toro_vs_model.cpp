@@ -7,13 +7,14 @@
 
 #include "dcmstress/model/center_of_mass.hpp"
 #include "dcmstress/model/kinematics.hpp"
+#include "dcmstress/model/update.hpp"
 #include "dcmstress/sim/simulator.hpp"
-#include "toro_fixture.hpp"
+#include "dcmstress/test/toro.hpp"
 #include "urdf_fixture.hpp"
 
 using namespace dcmstress;
-using sim::test::kToro;
-using sim::test::load_toro_model;
+using test::load_toro_model;
+using test::toro_urdf;
 using sim::test::load_urdf;
 
 namespace {
@@ -36,7 +37,7 @@ Eigen::VectorXd random_q(const model::Model& model, std::mt19937& rng, double fr
 
 TEST_CASE("TORO: joint order and mass agree with lib/model", "[sim][toro]") {
   const model::Model model = load_toro_model();
-  const sim::Simulator simulator(*load_urdf(kToro), sim::SimConfig{});
+  const sim::Simulator simulator(*load_urdf(toro_urdf()), sim::SimConfig{});
   CHECK(simulator.joint_names() == model.joint_names());
   CHECK(simulator.num_joints() == 27);
   CHECK(simulator.total_mass() == Approx(model.total_mass()).epsilon(1e-12));
@@ -45,7 +46,7 @@ TEST_CASE("TORO: joint order and mass agree with lib/model", "[sim][toro]") {
 TEST_CASE("TORO: link poses, CoM and momentum agree with lib/model at random states", "[sim][toro]") {
   const model::Model model = load_toro_model();
   model::Data data(model);
-  const auto urdf = load_urdf(kToro);
+  const auto urdf = load_urdf(toro_urdf());
   sim::Simulator simulator(*urdf, sim::SimConfig{});
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -72,7 +73,7 @@ TEST_CASE("TORO: lib/model's gravity torques hold a pinned random pose still", "
   model::Data data(model);
   sim::SimConfig config;
   config.fixed_base = true;
-  sim::Simulator simulator(*load_urdf(kToro), config);
+  sim::Simulator simulator(*load_urdf(toro_urdf()), config);
   std::mt19937 rng(99);
   for (int trial = 0; trial < 3; ++trial) {
     const Eigen::VectorXd q0 = random_q(model, rng, 0.8);  // away from the limits

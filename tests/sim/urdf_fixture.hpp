@@ -1,11 +1,13 @@
 #pragma once
-// Test helpers: URDF files of the test robots (paths relative to the source
-// root, ctest's working directory).
+// Test helpers: URDF files of the lib/sim test robots (paths relative to the
+// source root, ctest's working directory); TORO's is test::toro_urdf()
+// (tests/support).
 
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Core>
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <string>
 
 #include "dcmstress/input_error.hpp"
@@ -14,10 +16,9 @@ namespace dcmstress::sim::test {
 
 inline constexpr const char* kMiniBiped = "tests/sim/data/mini_biped.urdf";
 inline constexpr const char* kSled = "tests/sim/data/sled.urdf";
-inline constexpr const char* kToro = "robots/toro/toro.urdf";
 
-inline urdf::ModelInterfaceSharedPtr load_urdf(const std::string& path) {
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
+inline urdf::ModelInterfaceSharedPtr load_urdf(const std::filesystem::path& path) {
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path.string());
   REQUIRE(model);
   return model;
 }

@@ -1,53 +1,22 @@
 #pragma once
-// TORO for the lib/sim tests and benchmarks: lib/model with the sole frames
-// and the nominal stance of robots/toro/robot.toml, and the joint-space
-// standing controller (PD about the stance plus lib/model's gravity torques).
+/// @file
+/// For the lib/sim tests and benchmarks: the joint-space standing controller
+/// of a robot on both soles (PD about a stance plus lib/model's gravity
+/// torques). TORO itself comes from tests/support (dcmstress/test/toro.hpp).
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <filesystem>
 #include <string>
+#include <utility>
 
 #include "dcmstress/model/data.hpp"
 #include "dcmstress/model/dynamics.hpp"
 #include "dcmstress/model/kinematics.hpp"
 #include "dcmstress/model/model.hpp"
-#include "dcmstress/model/stance.hpp"
 #include "dcmstress/model/update.hpp"
-#include "dcmstress/model/urdf_loader.hpp"
 
 namespace dcmstress::sim::test {
-
-inline constexpr double kToroKneeBend = 1.00;    // rad, robot.toml [stance] knee_bend
-inline constexpr double kToroStepWidth = 0.226;  // m, robot.toml [stance] step_width
-inline constexpr double kToroElbowBend = 0.3;    // rad, robot.toml [stance] posture of l/r_arm_j4
-
-/// TORO with sole frames (robot.toml [feet] sole_offset) named l_sole, r_sole;
-/// `source_root` is the project's source folder.
-inline model::Model load_toro_model(const std::filesystem::path& source_root = ".") {
-  Eigen::Isometry3d X_foot_sole = Eigen::Isometry3d::Identity();
-  X_foot_sole.translation() = Eigen::Vector3d(0.04, 0.0, -0.08);
-  const std::array<model::FrameSpec, 2> soles{model::FrameSpec{"l_sole", "l_foot", X_foot_sole},
-                                              model::FrameSpec{"r_sole", "r_foot", X_foot_sole}};
-  return model::build_model(source_root / "robots/toro/toro.urdf", soles);
-}
-
-/// Both soles flat on the ground, knees bent, elbows at robot.toml's posture,
-/// CoM above the feet midpoint.
-inline Eigen::VectorXd toro_nominal_stance(const model::Model& model) {
-  const model::StanceSpec spec{*model.find_frame("l_sole"),
-                               *model.find_frame("r_sole"),
-                               *model.find_joint("l_knee"),
-                               *model.find_joint("r_knee"),
-                               kToroKneeBend,
-                               kToroStepWidth,
-                               {{*model.find_joint("l_arm_j4"), kToroElbowBend},
-                                {*model.find_joint("r_arm_j4"), kToroElbowBend}}};
-  return model::nominal_stance(model, spec);
-}
 
 /// Joint-space standing control about q_ref for a robot on both soles:
 /// tau = g_j(q) - sum_feet J_sole,j^T [0, 0, m g / 2, 0, 0, 0] + kp (q_ref - q) - kd qdot,
