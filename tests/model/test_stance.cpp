@@ -49,6 +49,15 @@ TEST_CASE("the nominal stance puts both soles flat on z = 0 where the stance say
 
 TEST_CASE("TORO's nominal stance of robot.toml puts the CoM at the DCM height") {
   const Model model = test::load_toro_model();
+  const Eigen::VectorXd q = nominal_stance(model, test::toro_stance_spec(model));
+  Data data(model);
+  forward_kinematics(model, data, q);
+  center_of_mass(model, data);
+  CHECK(data.p_W_com.z() == Approx(test::toro_config().stance.com_height).margin(0.005));
+}
+
+TEST_CASE("TORO's nominal stance with the knees at 1.30 rad puts the CoM at 0.87 m") {
+  const Model model = test::load_toro_model();
   const Eigen::VectorXd q = nominal_stance(model, toro_stance(model, 1.30, 0.226));
   Data data(model);
   forward_kinematics(model, data, q);
