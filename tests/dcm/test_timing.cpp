@@ -5,7 +5,7 @@
 
 using namespace dcmstress::dcm;
 
-TEST_CASE("phase coefficients match the example of equations.md") {
+TEST_CASE("phase coefficients match the example of docs/equations.md") {
   const PhaseCoefficients c(test::example_timing());
   CHECK(c.b() == Approx(std::sqrt(0.85 / 9.81)).epsilon(1e-14));
   CHECK(c.alpha_ds0() == Approx(0.27426).margin(5e-6));
