@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "dcmstress/episode/run_episode.hpp"
-#include "dcmstress/robot/robot_assets.hpp"
 #include "dcmstress/control/walking_controller.hpp"
+#include "dcmstress/test/toro.hpp"
 
 namespace {
 
@@ -31,14 +31,14 @@ class StateRecorder : public episode::EpisodeObserver {
 };
 
 void BM_ControllerTick(benchmark::State& state) {
-  const robot::RobotAssets robot = robot::load_robot_assets(DCMSTRESS_SOURCE_DIR "/robots/toro");
+  const test::RobotAssets& robot = test::toro_assets(DCMSTRESS_SOURCE_DIR);
   episode::EpisodeSpec spec;
   spec.gait.steps = 4;
   StateRecorder recorder;
   episode::run_episode(robot, spec, &recorder);
 
   const control::ControllerConfig config =
-      robot::controller_config(robot.config, spec.t_ss, spec.t_ds, spec.strategy);
+      test::toro_controller_config(spec.t_ss, spec.t_ds, spec.strategy, DCMSTRESS_SOURCE_DIR);
   const dcm::FootstepPlan plan = episode::episode_plan(robot, spec);
   std::size_t k = 0;
   std::unique_ptr<control::WalkingController> controller;

@@ -21,8 +21,8 @@ namespace {
 
 /// `mpirun -n RANKS dcmstress run FILE --out OUT -q FLAGS` as a shell command line (we may run as root).
 std::string mpirun_command(int ranks, const std::string& file, const fs::path& out, const std::string& flags) {
-  return q(MPIRUN) + " --allow-run-as-root --oversubscribe -n " + std::to_string(ranks) + " " + q(DCMSTRESS_EXE) +
-         " run " + q(file) + " --out " + q(out) + " -q " + flags;
+  return shell_quote(MPIRUN) + " --allow-run-as-root --oversubscribe -n " + std::to_string(ranks) + " " + shell_quote(dcmstress_exe()) +
+         " run " + shell_quote(file) + " --out " + shell_quote(out) + " -q " + flags;
 }
 
 /// Runs the campaign under mpirun; requires success.
@@ -42,15 +42,15 @@ TEST_CASE("-j 1, -j 2, two merged shards and mpirun -n 2 give byte-identical res
   mpirun_ok(2, file, mpi, "-j 1");
   require_same_results(one, two);
   require_same_results(one, mpi);
-  CHECK(lines(mpi / "journal.csv") == 9);
-  CHECK_THAT(read(mpi / "manifest.json"), Contains("\"ranks\": 2"));
+  CHECK(count_lines(mpi / "journal.csv") == 9);
+  CHECK_THAT(read_file(mpi / "manifest.json"), Contains("\"ranks\": 2"));
 
   // Shards, one of them under MPI with two threads on each rank.
   const fs::path s0 = scratch_dir() / "shard0", s1 = scratch_dir() / "shard1", merged = scratch_dir() / "merged";
   run_ok(file, s0, "-j 1 --shard 0/2");
   mpirun_ok(2, file, s1, "-j 2 --shard 1/2");
-  CHECK(lines(s1 / "episodes.csv") == 5);
-  const auto m = run_cli("merge " + q(s0) + " " + q(s1) + " --out " + q(merged));
+  CHECK(count_lines(s1 / "episodes.csv") == 5);
+  const auto m = run_cli("merge " + shell_quote(s0) + " " + shell_quote(s1) + " --out " + shell_quote(merged));
   INFO(m.err);
   REQUIRE(m.status == 0);
   require_same_results(one, merged);
@@ -61,10 +61,10 @@ TEST_CASE("under mpirun an injected failure is recorded as error and bad input e
   const std::string file = write_file("small.toml", kCampaign);
   const fs::path failed = scratch_dir() / "failed";
   mpirun_ok(2, file, failed, "--inject-failure 3");
-  CHECK(lines(failed / "episodes.csv") == 9);
-  CHECK_THAT(read(failed / "episodes.csv"),
+  CHECK(count_lines(failed / "episodes.csv") == 9);
+  CHECK_THAT(read_file(failed / "episodes.csv"),
              Contains("\n3,ankle+stepping,1,SS,0.13782720117782277,90,26,0.1,error,injected failure (test hook),"));
-  CHECK_THAT(read(failed / "summary.json"), Contains("\"errors\": 1"));
+  CHECK_THAT(read_file(failed / "summary.json"), Contains("\"errors\": 1"));
 
   const auto exists = run_shell(mpirun_command(2, file, failed, ""));
   CHECK(exists.status != 0);
@@ -83,10 +83,10 @@ TEST_CASE("an MPI run stopped with SIGUSR2 and a journal cut short are completed
   run_ok(file, whole, "-j 2");
 
   // SIGUSR2, which mpirun forwards to every rank: running episodes finish, rank 0 exits with 130.
-  CHECK(interrupt_run(mpirun_command(2, file, stopped, "-j 1"), stopped, 3, "USR2") == 130);
+  CHECK(interrupt_run(mpirun_command(2, file, stopped, "-j 1"), stopped, 3, SIGUSR2) == 130);
   REQUIRE_FALSE(fs::exists(stopped / "episodes.csv"));
-  CHECK_THAT(read(stopped / "manifest.json"), Contains("\"interrupted\": true"));
-  const std::size_t kept = lines(stopped / "journal.csv") - 1;
+  CHECK_THAT(read_file(stopped / "manifest.json"), Contains("\"interrupted\": true"));
+  const std::size_t kept = count_lines(stopped / "journal.csv") - 1;
   CHECK(kept >= 3);
   CHECK(kept < 18);
   const auto resumed = run_shell(mpirun_command(2, file, stopped, "--resume"));
@@ -98,7 +98,7 @@ TEST_CASE("an MPI run stopped with SIGUSR2 and a journal cut short are completed
   // The whole run's journal cut to 5 rows and a torn one, as a kill -9 leaves it.
   fs::create_directories(cut);
   for (const char* name : {"campaign.toml", "campaign.json", "manifest.json"}) fs::copy_file(whole / name, cut / name);
-  std::istringstream journal(read(whole / "journal.csv"));
+  std::istringstream journal(read_file(whole / "journal.csv"));
   std::ofstream prefix(cut / "journal.csv", std::ios::binary);
   std::string line;
   for (int row = 0; row <= 5 && std::getline(journal, line); ++row) prefix << line << '\n';

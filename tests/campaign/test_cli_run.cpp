@@ -20,7 +20,7 @@ namespace {
 
 /// `dcmstress run` of the campaign file into out, -j 1, as a shell command line.
 std::string run_command(const std::string& file, const fs::path& out) {
-  return q(DCMSTRESS_EXE) + " run " + q(file) + " --out " + q(out) + " -q -j 1";
+  return shell_quote(dcmstress_exe()) + " run " + shell_quote(file) + " --out " + shell_quote(out) + " -q -j 1";
 }
 
 }  // namespace
@@ -31,21 +31,21 @@ TEST_CASE("-j 1, -j 2 and two merged shards give byte-identical results", "[cli]
   run_ok(file, one, "-j 1");
   run_ok(file, two, "-j 2");
   require_same_results(one, two);
-  CHECK(lines(one / "episodes.csv") == 9);
-  CHECK_THAT(read(one / "episodes.csv"), Contains("\n7,ankle+stepping,1,SS,"));
+  CHECK(count_lines(one / "episodes.csv") == 9);
+  CHECK_THAT(read_file(one / "episodes.csv"), Contains("\n7,ankle+stepping,1,SS,"));
 
   const fs::path s0 = scratch_dir() / "shard0", s1 = scratch_dir() / "shard1", merged = scratch_dir() / "merged";
   run_ok(file, s0, "-j 1 --shard 0/2");
-  const auto env = run_cli("run " + q(file) + " --out " + q(s1) + " -q -j 1 --shard-from-env K/N");
+  const auto env = run_cli("run " + shell_quote(file) + " --out " + shell_quote(s1) + " -q -j 1 --shard-from-env K/N");
   CHECK(env.status == 2);
   CHECK_THAT(env.err, Contains("the environment variable K is not set"));
-  const auto shard1 = run_cli("run " + q(file) + " --out " + q(s1) + " -q -j 1 --shard 1/2");
+  const auto shard1 = run_cli("run " + shell_quote(file) + " --out " + shell_quote(s1) + " -q -j 1 --shard 1/2");
   REQUIRE(shard1.status == 0);
-  CHECK(lines(s1 / "episodes.csv") == 5);
-  const auto incomplete = run_cli("merge " + q(s0) + " --out " + q(merged));
+  CHECK(count_lines(s1 / "episodes.csv") == 5);
+  const auto incomplete = run_cli("merge " + shell_quote(s0) + " --out " + shell_quote(merged));
   CHECK(incomplete.status == 2);
   CHECK_THAT(incomplete.err, Contains("hold 4 of the 8 episodes"));
-  const auto m = run_cli("merge " + q(s0) + " " + q(s1) + " --out " + q(merged));
+  const auto m = run_cli("merge " + shell_quote(s0) + " " + shell_quote(s1) + " --out " + shell_quote(merged));
   INFO(m.err);
   REQUIRE(m.status == 0);
   CHECK_THAT(m.out, Contains("### ankle+stepping"));
@@ -57,7 +57,7 @@ TEST_CASE("an injected failure is recorded as error and the others complete", "[
   const fs::path clean = scratch_dir() / "clean", failed = scratch_dir() / "failed";
   run_ok(file, clean, "-j 2");
   run_ok(file, failed, "-j 2 --inject-failure 3");
-  std::istringstream a(read(clean / "episodes.csv")), b(read(failed / "episodes.csv"));
+  std::istringstream a(read_file(clean / "episodes.csv")), b(read_file(failed / "episodes.csv"));
   std::string la, lb;
   int row = -1;
   while (std::getline(a, la) && std::getline(b, lb)) {
@@ -68,7 +68,7 @@ TEST_CASE("an injected failure is recorded as error and the others complete", "[
     }
   }
   CHECK(row == 8);
-  CHECK_THAT(read(failed / "summary.json"), Contains("\"errors\": 1"));
+  CHECK_THAT(read_file(failed / "summary.json"), Contains("\"errors\": 1"));
 }
 
 TEST_CASE("kill -9 or Ctrl-C in the middle, then --resume, equals an uninterrupted run", "[cli][campaign]") {
@@ -76,22 +76,22 @@ TEST_CASE("kill -9 or Ctrl-C in the middle, then --resume, equals an uninterrupt
   const fs::path whole = scratch_dir() / "whole", killed = scratch_dir() / "killed", stopped = scratch_dir() / "stopped";
   run_ok(file, whole, "-j 2");
 
-  interrupt_run(run_command(file, killed), killed, 4, "9");
+  interrupt_run(run_command(file, killed), killed, 4, SIGKILL);
   REQUIRE_FALSE(fs::exists(killed / "episodes.csv"));
-  REQUIRE(lines(killed / "journal.csv") < 19);
+  REQUIRE(count_lines(killed / "journal.csv") < 19);
   std::ofstream(killed / "journal.csv", std::ios::app) << "12,ankle,1,SS,0.1";  // a torn last row
-  const auto refused = run_cli("run " + q(file) + " --out " + q(killed) + " -q");
+  const auto refused = run_cli("run " + shell_quote(file) + " --out " + shell_quote(killed) + " -q");
   CHECK(refused.status == 2);
   CHECK_THAT(refused.err, Contains("holds results of this campaign (--resume to continue them"));
   run_ok(file, killed, "-j 2 --resume");
   require_same_results(whole, killed);
 
-  CHECK(interrupt_run(run_command(file, stopped), stopped, 3, "INT") == 130);
+  CHECK(interrupt_run(run_command(file, stopped), stopped, 3, SIGINT) == 130);
   REQUIRE_FALSE(fs::exists(stopped / "episodes.csv"));
-  const std::size_t kept = lines(stopped / "journal.csv") - 1;
+  const std::size_t kept = count_lines(stopped / "journal.csv") - 1;
   CHECK(kept >= 3);
   CHECK(kept < 18);
-  const auto resumed = run_cli("run " + q(file) + " --out " + q(stopped) + " -j 1 --resume");
+  const auto resumed = run_cli("run " + shell_quote(file) + " --out " + shell_quote(stopped) + " -j 1 --resume");
   INFO(resumed.err);
   REQUIRE(resumed.status == 0);
   CHECK_THAT(resumed.out, Contains("(18 episodes, " + std::to_string(18 - kept) + " run now)"));
@@ -104,32 +104,32 @@ TEST_CASE("a folder holding another campaign is refused unless --force; check ag
   const fs::path out = scratch_dir() / "mine";
   run_ok(file, out, "-j 2");
   for (const char* flags : {"", "--resume"}) {
-    const auto r = run_cli("run " + q(other) + " --out " + q(out) + " -q " + flags);
+    const auto r = run_cli("run " + shell_quote(other) + " --out " + shell_quote(out) + " -q " + flags);
     CHECK(r.status == 2);
     CHECK_THAT(r.err, Contains("holds the results of another campaign"));
   }
-  CHECK(read(out / "campaign.toml") == kCampaign);
+  CHECK(read_file(out / "campaign.toml") == kCampaign);
 
-  const auto self = run_cli("check " + q(out) + " --baseline " + q(out / "recovery.csv"));
+  const auto self = run_cli("check " + shell_quote(out) + " --baseline " + shell_quote(out / "recovery.csv"));
   CHECK(self.status == 0);
   CHECK_THAT(self.out, Contains("8 of 8 bins within tolerance"));
-  std::string raised = read(out / "recovery.csv");
+  std::string raised = read_file(out / "recovery.csv");
   const std::size_t at = raised.find("\nankle,180,180,26,26,") + 1;
   raised.replace(at, raised.find('\n', at) - at, "ankle,180,180,26,26,20,20,0,0,1.0000,0.8389,1.0000");
   const std::string baseline = write_file("baseline.csv", raised);
-  const auto regressed = run_cli("check " + q(out) + " --baseline " + q(baseline) + " --junit " + q(scratch_dir() / "junit.xml"));
+  const auto regressed = run_cli("check " + shell_quote(out) + " --baseline " + shell_quote(baseline) + " --junit " + shell_quote(scratch_dir() / "junit.xml"));
   CHECK(regressed.status == 3);
   CHECK_THAT(regressed.out, Contains("REGRESSION ankle,180,180,26,26"));
-  CHECK_THAT(read(scratch_dir() / "junit.xml"), Contains("failures=\"1\""));
+  CHECK_THAT(read_file(scratch_dir() / "junit.xml"), Contains("failures=\"1\""));
   run_ok(other, out, "-j 2 --force");
-  CHECK_THAT(read(out / "recovery.csv"), Contains("ankle,90,90,20,30,"));
+  CHECK_THAT(read_file(out / "recovery.csv"), Contains("ankle,90,90,20,30,"));
 }
 
 TEST_CASE("bad input exits with status 2 and writes nothing", "[cli][campaign]") {
   const auto rejects = [](const std::string& text, const std::string& flags, const std::string& message) {
     const std::string file = write_file("bad.toml", text);
     const fs::path out = scratch_dir() / "bad-out";
-    const auto r = run_cli("run " + q(file) + " --out " + q(out) + " -q " + flags);
+    const auto r = run_cli("run " + shell_quote(file) + " --out " + shell_quote(out) + " -q " + flags);
     INFO(text << flags);
     CHECK(r.status == 2);
     CHECK_THAT(r.err, Contains(message));

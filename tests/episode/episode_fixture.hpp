@@ -1,14 +1,11 @@
 #pragma once
 /// @file
-/// Shared by the episode tests: TORO loaded once per test executable.
+/// Shared by the episode tests: TORO from tests/support, loaded once per test executable.
 
-#include "dcmstress/robot/robot_assets.hpp"
+#include "dcmstress/test/toro.hpp"
 
 namespace dcmstress::test {
 
-inline const robot::RobotAssets& toro() {
-  static const robot::RobotAssets assets = robot::load_robot_assets("robots/toro");
-  return assets;
-}
+inline const RobotAssets& toro() { return toro_assets(); }
 
 }  // namespace dcmstress::test
