@@ -1,7 +1,8 @@
-# EXAMPLE of a scheduled CI job for the nightly recovery check (README,
-# "Reference results", "Nightly check"). It is not active in this repository:
-# to use it on GitHub, copy it to .github/workflows/nightly.yml. The repository's
-# own CI (.ci/run -> scripts/test.sh) does not run campaigns.
+# EXAMPLE of a scheduled CI job for the nightly recovery check
+# (docs/campaigns.md, "The nightly check"; the baseline:
+# results/baseline/README.md). It is not active in this repository: to use it on
+# GitHub, copy it to .github/workflows/nightly.yml. The repository's own CI
+# (.ci/run -> scripts/test.sh) does not run campaigns.
 #
 # Every night it builds dcmstress in Debian 12 (the platform the baseline was
 # made on: the same compiler, Bullet and libm give byte-identical episodes),

@@ -2,7 +2,7 @@
 <!--
   TORO (DLR's torque-controlled humanoid), authored for dcmstress from public facts.
 
-  Sources (collected in the project's design note toro.md): the seed paper
+  Sources (collected in docs/toro.md): the seed paper
   (foot 0.19 m x 0.095 m, section VI), DLR's overview of TORO (76.4 kg, 1.74 m,
   27 joints) and the link and joint data of a CAD-derived TORO model used in a
   university course (segment lengths, joint positions, link masses, position,
