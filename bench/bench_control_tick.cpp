@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "dcmstress/episode/run_episode.hpp"
 #include "dcmstress/control/walking_controller.hpp"
+#include "dcmstress/episode/run_episode.hpp"
 #include "dcmstress/test/toro.hpp"
 
 namespace {

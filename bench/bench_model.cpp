@@ -3,9 +3,9 @@
 // --benchmark_repetitions=10 --benchmark_report_aggregates_only=true and read
 // the medians.
 
-#include <random>
-
 #include <benchmark/benchmark.h>
+
+#include <random>
 
 #include "dcmstress/model/center_of_mass.hpp"
 #include "dcmstress/model/dynamics.hpp"
@@ -19,8 +19,12 @@ using namespace dcmstress::model;
 
 struct MeasuredState {
   MeasuredState()
-      : model(dcmstress::test::load_toro_model(DCMSTRESS_SOURCE_DIR)), data(model), J_lsole(6, model.nv()),
-        J_rsole(6, model.nv()), J_torso(6, model.nv()), J_com(3, model.nv()) {
+      : model(dcmstress::test::load_toro_model(DCMSTRESS_SOURCE_DIR)),
+        data(model),
+        J_lsole(6, model.nv()),
+        J_rsole(6, model.nv()),
+        J_torso(6, model.nv()),
+        J_com(3, model.nv()) {
     l_sole = *model.find_frame("l_sole");
     r_sole = *model.find_frame("r_sole");
     torso = *model.find_frame("torso");

@@ -6,12 +6,14 @@
 // figure). 5 repetitions; read the medians.
 
 #include <benchmark/benchmark.h>
+
 #include <time.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include <chrono>
 #include <filesystem>
 #include <stdexcept>
+
+#include <urdf_parser/urdf_parser.h>
 
 #include "dcmstress/sim/simulator.hpp"
 #include "dcmstress/test/toro.hpp"

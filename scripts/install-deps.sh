@@ -14,6 +14,7 @@ packages=(
   nlohmann-json3-dev     # nlohmann/json 3.11
   libbenchmark-dev       # Google Benchmark 1.7
   libopenmpi-dev openmpi-bin        # MPI executor of campaigns
+  clang-format           # clang-format 14: scripts/format.sh, scripts/check-format.sh
 )
 
 missing=()

@@ -15,3 +15,7 @@ add_subdirectory(campaign)
 add_subdirectory(maxpush)
 add_subdirectory(check)
 add_subdirectory(apps)
+
+# The tree is formatted per .clang-format (scripts/format.sh fixes it).
+add_test(NAME check_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(check_format PROPERTIES LABELS unit)

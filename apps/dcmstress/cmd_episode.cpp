@@ -43,14 +43,16 @@ void add_perturbation_flags(CLI::App* cmd, const std::string& prefix, Perturbati
   cmd->add_option("--" + prefix + "-force", f.force, what + " force, N (impulse = force x duration)");
   cmd->add_option("--" + prefix + "-duration", f.duration, what + " duration, s (default 0.1)");
   cmd->add_option("--" + prefix + "-step", f.step, what + " timing: step index (step i = SS on footstep i, then DS)");
-  if (prefix == "push") cmd->add_option("--push-phase", f.phase, "push timing: phase of the step, SS or DS (default SS)");
+  if (prefix == "push")
+    cmd->add_option("--push-phase", f.phase, "push timing: phase of the step, SS or DS (default SS)");
   cmd->add_option("--" + prefix + "-offset", f.offset, what + " timing: s into the phase (default 0.05)");
 }
 
 void apply(const PerturbationFlags& f, episode::Perturbation& p, const char* flag_prefix) {
   if (f.direction_deg) p.direction_deg = *f.direction_deg;
   if (f.duration) p.duration = *f.duration;
-  if (f.impulse && f.force) throw InputError(std::string("--") + flag_prefix + "-impulse and --" + flag_prefix + "-force: give one of them");
+  if (f.impulse && f.force)
+    throw InputError(std::string("--") + flag_prefix + "-impulse and --" + flag_prefix + "-force: give one of them");
   if (f.impulse) p.impulse = *f.impulse;
   if (f.force) p.impulse = *f.force * p.duration;
   if (f.step) p.at.step = *f.step;
@@ -63,7 +65,9 @@ episode::EpisodeSpec build_spec(const EpisodeOptions& o) {
   if (o.robot) spec.robot = *o.robot;
   if (o.strategy) {
     const auto stepping = control::stepping_from_name(*o.strategy);
-    if (!stepping) throw InputError("--strategy: '" + *o.strategy + "' is not a strategy (allowed: ankle, ankle+stepping, ankle+stepping-ss)");
+    if (!stepping)
+      throw InputError("--strategy: '" + *o.strategy +
+                       "' is not a strategy (allowed: ankle, ankle+stepping, ankle+stepping-ss)");
     spec.strategy.stepping = *stepping;
   }
   if (o.no_stumble) spec.strategy.stumble_recovery = false;
@@ -107,7 +111,8 @@ void add_episode_command(CLI::App& app) {
   cmd->add_option("file", options->file, "episode file (TOML); optional")->check(CLI::ExistingFile);
   cmd->add_option("--out", options->out, "output folder (created if needed)")->required();
   cmd->add_option("--robot", options->robot, "robot folder (default robots/toro)");
-  cmd->add_option("--strategy", options->strategy, "ankle | ankle+stepping | ankle+stepping-ss (default ankle+stepping)");
+  cmd->add_option("--strategy", options->strategy,
+                  "ankle | ankle+stepping | ankle+stepping-ss (default ankle+stepping)");
   cmd->add_flag("--no-stumble", options->no_stumble, "turn stumble recovery (VRP adaptation, section V) off");
   cmd->add_option("--steps", options->steps, "advancing steps before the closing step (default 10)");
   cmd->add_option("--step-length", options->step_length, "m per step along the heading (< 0: backward; default 0.15)");
@@ -117,7 +122,8 @@ void add_episode_command(CLI::App& app) {
   cmd->add_option("--t-ss", options->t_ss, "s, single support (default 0.5)");
   cmd->add_option("--t-ds", options->t_ds, "s, double support (default 0.1)");
   cmd->add_option("--stand-time", options->stand_time, "s standing before the walk (default 1.5)");
-  cmd->add_option("--settle-time", options->settle_time, "s after the walk (or the last perturbation) to judge the outcome (default 1)");
+  cmd->add_option("--settle-time", options->settle_time,
+                  "s after the walk (or the last perturbation) to judge the outcome (default 1)");
   cmd->add_flag("--early-judgement", options->early_judgement,
                 "judge settle-time after the last perturbation instead of after the whole walk");
   cmd->add_option("--push-link", options->push_link, "link pushed (default torso)");

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "commands.hpp"
-#include "dcmstress/episode/footstep_csv.hpp"
 #include "dcmstress/dcm/reference_generator.hpp"
+#include "dcmstress/episode/footstep_csv.hpp"
 #include "dcmstress/input_error.hpp"
 #include "gait_options.hpp"
 
@@ -55,12 +55,11 @@ void run_plan(const PlanOptions& options) {
 
 void add_plan_command(CLI::App& app) {
   auto options = std::make_shared<PlanOptions>();
-  CLI::App* cmd = add_command(
-      app, "plan", "Print the planned DCM and VRP reference of a footstep file as CSV",
-      "Print the planned DCM and VRP reference of a footstep file as CSV "
-      "(t,phase,step,xi_x,xi_y,xi_z,v_x,v_y,v_z), from t = 0 to the start of the rest. "
-      "Step 0 is the initial double support; step i >= 1 is the single support on footstep i "
-      "(line i+2 of the file, after the header) and the double support after it.");
+  CLI::App* cmd = add_command(app, "plan", "Print the planned DCM and VRP reference of a footstep file as CSV",
+                              "Print the planned DCM and VRP reference of a footstep file as CSV "
+                              "(t,phase,step,xi_x,xi_y,xi_z,v_x,v_y,v_z), from t = 0 to the start of the rest. "
+                              "Step 0 is the initial double support; step i >= 1 is the single support on footstep i "
+                              "(line i+2 of the file, after the header) and the double support after it.");
   add_gait_options(*cmd, options->gait);
   cmd->add_option("--dt", options->dt, "sample period, s (> 0)")->capture_default_str();
   cmd->callback([options] { run_plan(*options); });

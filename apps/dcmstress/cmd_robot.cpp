@@ -14,16 +14,18 @@
 namespace dcmstress::app {
 
 void add_robot_command(CLI::App& app) {
-  CLI::App* robot_cmd = add_command(app, "robot", "Inspect (info) or validate (check) a robot folder: URDF + robot.toml", "");
+  CLI::App* robot_cmd =
+      add_command(app, "robot", "Inspect (info) or validate (check) a robot folder: URDF + robot.toml", "");
   robot_cmd->require_subcommand(1);
   auto folder = std::make_shared<std::string>();
 
   CLI::App* info = robot_cmd->add_subcommand("info", "Print the model summary: links, joints with limits, total mass, "
-                                                 "CoM height in the nominal stance, foot sizes");
+                                                     "CoM height in the nominal stance, foot sizes");
   info->add_option("DIR", *folder, "Robot folder, e.g. robots/toro")->required();
   info->callback([folder] { std::cout << robot::robot_info_text(*folder); });
 
-  CLI::App* check = robot_cmd->add_subcommand("check", "Validate a robot folder; exit status 2 with the reason if it is not valid");
+  CLI::App* check =
+      robot_cmd->add_subcommand("check", "Validate a robot folder; exit status 2 with the reason if it is not valid");
   check->add_option("DIR", *folder, "Robot folder, e.g. robots/toro")->required();
   check->callback([folder] { std::cout << robot::robot_check_text(*folder); });
 }

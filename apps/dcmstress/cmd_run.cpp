@@ -77,8 +77,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->add_option("-j,--jobs", o->threads, "threads (default: all cores; under MPI: 1 per rank)");
   cmd->add_option("--shard", o->shard, "run only shard K of N (K in 0..N-1): the episodes whose index is K mod N");
-  cmd->add_option("--shard-from-env", o->shard_from_env,
-                  "the shard from two environment variables VAR_K/VAR_N, e.g. SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT");
+  cmd->add_option(
+      "--shard-from-env", o->shard_from_env,
+      "the shard from two environment variables VAR_K/VAR_N, e.g. SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT");
   cmd->add_flag("--resume", o->resume, "continue the results of this campaign in --out (after a kill or Ctrl-C)");
   cmd->add_flag("--force", o->force, "replace the campaign results in --out");
   cmd->add_flag("-q,--quiet", o->quiet, "no progress on stderr");
@@ -89,7 +90,8 @@ void add_run_command(CLI::App& app) {
   cmd->callback([o] {
     o->command_line = "dcmstress run " + o->file + " --out " + o->out +
                       (o->threads ? " -j " + std::to_string(*o->threads) : "") + (o->mpi ? " --mpi" : "") +
-                      (o->shard ? " --shard " + *o->shard : "") + (o->shard_from_env ? " --shard-from-env " + *o->shard_from_env : "") +
+                      (o->shard ? " --shard " + *o->shard : "") +
+                      (o->shard_from_env ? " --shard-from-env " + *o->shard_from_env : "") +
                       (o->resume ? " --resume" : "") + (o->force ? " --force" : "");
     run(*o);
   });

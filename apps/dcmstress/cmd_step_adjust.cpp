@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "dcmstress/episode/footstep_csv.hpp"
 #include "dcmstress/dcm/phase.hpp"
 #include "dcmstress/dcm/step_adjuster.hpp"
+#include "dcmstress/episode/footstep_csv.hpp"
 #include "dcmstress/input_error.hpp"
 #include "gait_options.hpp"
 
@@ -22,11 +22,11 @@ namespace {
 
 struct StepAdjustOptions {
   GaitOptions gait;
-  double time = 0.0;                     ///< s, global time of the walk
-  std::string xi_err;                    ///< "X,Y", m
+  double time = 0.0;                       ///< s, global time of the walk
+  std::string xi_err;                      ///< "X,Y", m
   std::string virtual_foot = "0.10,0.06";  ///< "L,W", m, full length and width
   std::string step_box = "0.20,0.15";      ///< "DX,DY", m, half sizes around the nominal step
-  double min_foot_distance = 0.18;       ///< m
+  double min_foot_distance = 0.18;         ///< m
 };
 
 nlohmann::ordered_json to_json(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
@@ -91,11 +91,12 @@ void run_step_adjust(const StepAdjustOptions& options) {
 
 void add_step_adjust_command(CLI::App& app) {
   auto options = std::make_shared<StepAdjustOptions>();
-  CLI::App* cmd = add_command(
-      app, "step-adjust", "Solve one push recovery (the paper's stepping strategy) on a footstep plan, as JSON",
-      "One push recovery solve on a footstep file's plan: the ankle set, the split of the DCM error "
-      "into xi_ankle and xi_step, f_step, dp and the adjusted footstep after clamping, as JSON. "
-      "Vectors are world-frame xy (m); footstep k is line k+2 of the file (after the header).");
+  CLI::App* cmd =
+      add_command(app, "step-adjust",
+                  "Solve one push recovery (the paper's stepping strategy) on a footstep plan, as JSON",
+                  "One push recovery solve on a footstep file's plan: the ankle set, the split of the DCM error "
+                  "into xi_ankle and xi_step, f_step, dp and the adjusted footstep after clamping, as JSON. "
+                  "Vectors are world-frame xy (m); footstep k is line k+2 of the file (after the header).");
   add_gait_options(*cmd, options->gait);
   cmd->add_option("--time", options->time, "global time of the walk, s (0 = start of the initial double support)")
       ->required();

@@ -16,9 +16,8 @@
 #include "dcmstress/input_error.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "dcmstress: a headless stress-test suite for humanoid push and stumble recovery.\n"
-      "Run 'dcmstress COMMAND --help' for the options and details of a command."};
+  CLI::App app{"dcmstress: a headless stress-test suite for humanoid push and stumble recovery.\n"
+               "Run 'dcmstress COMMAND --help' for the options and details of a command."};
   app.set_version_flag("--version", std::string("dcmstress ") + DCMSTRESS_VERSION);
   app.require_subcommand(1);
   dcmstress::app::add_plan_command(app);

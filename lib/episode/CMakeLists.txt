@@ -17,4 +17,4 @@ add_library(dcmstress::episode ALIAS dcmstress_episode)
 target_include_directories(dcmstress_episode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dcmstress_episode
   PUBLIC dcmstress::common dcmstress::robot dcmstress::sim dcmstress::control dcmstress::dcm dcmstress::io Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json)
+         nlohmann_json::nlohmann_json)

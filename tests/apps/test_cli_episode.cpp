@@ -78,7 +78,8 @@ TEST_CASE("bad episode input exits with status 2 and names the problem", "[cli][
     CHECK_THAT(run.err, Contains("push.at: step 9 does not exist"));
   }
   SECTION("a push on a link the robot does not have") {
-    const auto run = run_cli("episode --push-link tail --push-dir 0 --push-impulse 5 --push-step 3 --out '" + out + "'");
+    const auto run =
+        run_cli("episode --push-link tail --push-dir 0 --push-impulse 5 --push-step 3 --out '" + out + "'");
     CHECK(run.status == 2);
     CHECK_THAT(run.err, Contains("tail"));
   }

@@ -85,7 +85,8 @@ TEST_CASE("plan rejects bad input with exit status 2 and one clear message") {
   }
   SECTION("wrong header") { expect_rejected("foot,x,y,yaw\nR,0,-0.1,0\n", {"steps.csv:1:", "side,x,y,yaw_deg"}); }
   SECTION("non-numeric cell") {
-    expect_rejected("side,x,y,yaw_deg\nR,0,-0.1,0\nL,0,zero,0\nR,0.15,-0.1,0\n", {"steps.csv:3:", "column y", "'zero'"});
+    expect_rejected("side,x,y,yaw_deg\nR,0,-0.1,0\nL,0,zero,0\nR,0.15,-0.1,0\n",
+                    {"steps.csv:3:", "column y", "'zero'"});
   }
   SECTION("negative durations") {
     expect_rejected(kGood, {"--t-ss", "> 0"}, " --t-ss -0.6 --t-ds 0.2 --dz 0.85");

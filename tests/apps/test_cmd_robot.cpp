@@ -1,10 +1,10 @@
 // `dcmstress robot info|check`, run as a user would: exit status, stdout, stderr.
 
+#include <catch2/catch.hpp>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <catch2/catch.hpp>
 
 #include "dcmstress/test/cli_runner.hpp"
 
@@ -49,12 +49,14 @@ TEST_CASE("robot check rejects a malformed robot folder with exit status 2 and t
   struct Case {
     std::string file, from, to, message;
   };
-  const Case c = GENERATE(
-      Case{"toro.urdf", "<child link=\"l_foot\"/>", "<child link=\"l_fooot\"/>", "child link [l_fooot] of joint [l_ankle_pitch] not found"},
-      Case{"toro.urdf", "<mass value=\"4.88\"/>", "<mass value=\"0\"/>", "link 'l_thigh': <inertial> mass 0 kg is not positive"},
-      Case{"toro.urdf", "iyy=\"", "iyy=\"-", "link 'pelvis': <inertial> inertia"},
-      Case{"robot.toml", "link = \"r_foot\"", "link = \"r_fot\"", "feet.right.link: the URDF"},
-      Case{"robot.toml", "torso_kp", "torso_kpp", "controller.torso_kpp: unknown key (did you mean 'torso_kp'?"});
+  const Case c = GENERATE(Case{"toro.urdf", "<child link=\"l_foot\"/>", "<child link=\"l_fooot\"/>",
+                               "child link [l_fooot] of joint [l_ankle_pitch] not found"},
+                          Case{"toro.urdf", "<mass value=\"4.88\"/>", "<mass value=\"0\"/>",
+                               "link 'l_thigh': <inertial> mass 0 kg is not positive"},
+                          Case{"toro.urdf", "iyy=\"", "iyy=\"-", "link 'pelvis': <inertial> inertia"},
+                          Case{"robot.toml", "link = \"r_foot\"", "link = \"r_fot\"", "feet.right.link: the URDF"},
+                          Case{"robot.toml", "torso_kp", "torso_kpp",
+                               "controller.torso_kpp: unknown key (did you mean 'torso_kp'?"});
   CAPTURE(c.file, c.to);
   const auto run = run_cli("robot check " + broken_toro(c.file, c.from, c.to).string());
   CHECK(run.status == 2);

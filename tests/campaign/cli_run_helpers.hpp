@@ -35,8 +35,9 @@ inline void run_ok(const std::string& file, const std::filesystem::path& out, co
 }
 
 inline void require_same_results(const std::filesystem::path& a, const std::filesystem::path& b) {
-  require_same_files(a, b, {"episodes.csv", "recovery.csv", "summary.json", "report.md", "recovery_ankle.svg",
-                            "difference_ankle+stepping_minus_ankle.svg"});
+  require_same_files(a, b,
+                     {"episodes.csv", "recovery.csv", "summary.json", "report.md", "recovery_ankle.svg",
+                      "difference_ankle+stepping_minus_ankle.svg"});
 }
 
 /// Starts `command` (a shell command line running a campaign into out),

@@ -12,12 +12,12 @@ using dcmstress::episode::EpisodeSpec;
 namespace {
 
 CampaignSpec spec_with_seed(int seed) {
-  return parse_campaign_spec("strategies = [\"ankle\", \"ankle+stepping\", \"ankle+stepping-ss\"]\nseed = " +
-                                 std::to_string(seed) +
-                                 "\nsamples = 3\n[push]\nstep = [2, 3]\nphase = \"DS\"\nfraction = 0.5\n"
-                                 "direction_deg = [0, 90, 180]\n"
-                                 "impulse = { distribution = \"uniform\", min = 5, max = 25 }\n[table]\ny_edges = [5, 25]\n",
-                             "c.toml");
+  return parse_campaign_spec(
+      "strategies = [\"ankle\", \"ankle+stepping\", \"ankle+stepping-ss\"]\nseed = " + std::to_string(seed) +
+          "\nsamples = 3\n[push]\nstep = [2, 3]\nphase = \"DS\"\nfraction = 0.5\n"
+          "direction_deg = [0, 90, 180]\n"
+          "impulse = { distribution = \"uniform\", min = 5, max = 25 }\n[table]\ny_edges = [5, 25]\n",
+      "c.toml");
 }
 
 }  // namespace
@@ -29,8 +29,8 @@ TEST_CASE("cases are the product of the lists times the samples, under every str
   // column order: step, phase, fraction, direction, impulse, duration; the last list varies fastest
   CHECK(case_values(spec, 0)[0] == 2);
   CHECK(case_values(spec, 0)[3] == 0);
-  CHECK(case_values(spec, 3)[3] == 90);   // next combination after 3 samples
-  CHECK(case_values(spec, 9)[0] == 3);    // after 3 directions x 3 samples
+  CHECK(case_values(spec, 3)[3] == 90);  // next combination after 3 samples
+  CHECK(case_values(spec, 9)[0] == 3);   // after 3 directions x 3 samples
   CHECK(case_values(spec, 17)[3] == 180);
 }
 

@@ -31,11 +31,11 @@ const dcmstress::campaign::Parameter& parameter(const CampaignSpec& spec, const 
 }  // namespace
 
 TEST_CASE("fixed values, lists, grids and distributions", "[campaign_toml]") {
-  const CampaignSpec spec = parse(
-      "samples = 4\n[push]\nstep = { start = 2, stop = 4, step = 1 }\nphase = [\"SS\", \"DS\"]\n"
-      "fraction = { distribution = \"uniform\", min = 0.1, max = 0.5 }\n"
-      "direction_deg = [0, 90]\nimpulse = { distribution = \"normal\", mean = 20, sd = 5, min = 5, max = 35 }\n"
-      "[table]\ny_edges = [0, 20, 40]\n");
+  const CampaignSpec spec =
+      parse("samples = 4\n[push]\nstep = { start = 2, stop = 4, step = 1 }\nphase = [\"SS\", \"DS\"]\n"
+            "fraction = { distribution = \"uniform\", min = 0.1, max = 0.5 }\n"
+            "direction_deg = [0, 90]\nimpulse = { distribution = \"normal\", mean = 20, sd = 5, min = 5, max = 35 }\n"
+            "[table]\ny_edges = [0, 20, 40]\n");
   REQUIRE(spec.strategies.size() == 2);
   CHECK_FALSE(spec.strategies[1].stumble_recovery);
   CHECK(spec.seed == 3);
@@ -52,7 +52,8 @@ TEST_CASE("fixed values, lists, grids and distributions", "[campaign_toml]") {
 }
 
 TEST_CASE("a grid includes its stop and does not accumulate rounding", "[campaign_toml]") {
-  const CampaignSpec spec = parse("[push]\nstep = 3\ndirection_deg = { start = 0, stop = 330, step = 30 }\nimpulse = 10\n");
+  const CampaignSpec spec =
+      parse("[push]\nstep = 3\ndirection_deg = { start = 0, stop = 330, step = 30 }\nimpulse = 10\n");
   const auto& v = parameter(spec, "push.direction_deg").values();
   REQUIRE(v.size() == 12);
   CHECK(v.back() == 330.0);
@@ -67,14 +68,19 @@ TEST_CASE("bad campaign files name file, line, key and what is allowed", "[campa
   const std::string push = "[push]\nstep = 3\ndirection_deg = 180\nimpulse = 10\n";
   rejects(kHead + "sample = 2\n" + push, "c.toml:3: sample: unknown key (did you mean 'samples'?");
   rejects(kHead + push + "impuls = 3\n", "c.toml:7: push.impuls: unknown key (did you mean 'impulse'?");
-  rejects(kHead + "[push]\nstep = 3\ndirection_deg = 180\nimpulse = \"ten\"\n", "c.toml:6: push.impulse: expected a number");
-  rejects(kHead + "[push]\nstep = 3\ndirection_deg = 180\nimpulse = -4\n", "push.impulse: -4 is out of range (allowed: (0, 10000] N s)");
+  rejects(kHead + "[push]\nstep = 3\ndirection_deg = 180\nimpulse = \"ten\"\n",
+          "c.toml:6: push.impulse: expected a number");
+  rejects(kHead + "[push]\nstep = 3\ndirection_deg = 180\nimpulse = -4\n",
+          "push.impulse: -4 is out of range (allowed: (0, 10000] N s)");
   rejects(kHead + "[push]\nstep = 2.5\ndirection_deg = 180\nimpulse = 1\n", "push.step: expected whole numbers");
-  rejects(kHead + "[push]\nstep = 3\ndirection_deg = 180\nimpulse = { start = 5, stop = 1, step = 1 }\n", "push.impulse.stop: must be >= start");
+  rejects(kHead + "[push]\nstep = 3\ndirection_deg = 180\nimpulse = { start = 5, stop = 1, step = 1 }\n",
+          "push.impulse.stop: must be >= start");
   rejects(kHead + "[push]\nstep = 3\ndirection_deg = 180\nimpulse = { distribution = \"beta\", min = 1, max = 2 }\n",
           "push.impulse.distribution: 'beta' is not a distribution (allowed: uniform, normal)");
-  rejects(kHead + "[push]\nstep = 3\ndirection_deg = 180\nimpulse = { distribution = \"normal\", mean = 10, sd = 1, min = 20, max = 30 }\n",
-          "less than 1 %");
+  rejects(
+      kHead +
+          "[push]\nstep = 3\ndirection_deg = 180\nimpulse = { distribution = \"normal\", mean = 10, sd = 1, min = 20, max = 30 }\n",
+      "less than 1 %");
   rejects(kHead + "[push]\nstep = 3\ndirection_deg = 180\nimpulse = { distribution = \"uniform\", min = 1, max = 9 }\n",
           "c.toml:1: table: missing: push.impulse is a distribution");
   rejects(kHead + push + "[table]\nx = \"push.force\"\n", "table.x: 'push.force' is not a parameter of this campaign");
@@ -82,7 +88,8 @@ TEST_CASE("bad campaign files name file, line, key and what is allowed", "[campa
           "table.y: swing_touchdown_error_x is a result: give y_edges (bin edges, m)");
   rejects(kHead + push + "[table]\ny = \"swing_touchdown_error_x\"\ny_edges = [0, -0.1]\n",
           "table.y_edges: bin edges must be strictly ascending");
-  rejects(kHead + push + "[table]\ny_edges = [20, 30]\n", "table.y_edges: the edges must cover every value of push.impulse");
+  rejects(kHead + push + "[table]\ny_edges = [20, 30]\n",
+          "table.y_edges: the edges must cover every value of push.impulse");
   rejects(kHead + push + "phase = \"XS\"\n", "'XS' is not a phase (allowed: SS, DS)");
   rejects("strategies = [\"ankle\", \"hop\"]\nseed = 1\n" + push, "c.toml:1: strategies: 'hop' is not a strategy");
   rejects("strategies = [\"ankle\"]\n" + push, "seed: missing key");

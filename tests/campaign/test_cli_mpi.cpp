@@ -21,8 +21,8 @@ namespace {
 
 /// `mpirun -n RANKS dcmstress run FILE --out OUT -q FLAGS` as a shell command line (we may run as root).
 std::string mpirun_command(int ranks, const std::string& file, const fs::path& out, const std::string& flags) {
-  return shell_quote(MPIRUN) + " --allow-run-as-root --oversubscribe -n " + std::to_string(ranks) + " " + shell_quote(dcmstress_exe()) +
-         " run " + shell_quote(file) + " --out " + shell_quote(out) + " -q " + flags;
+  return shell_quote(MPIRUN) + " --allow-run-as-root --oversubscribe -n " + std::to_string(ranks) + " " +
+         shell_quote(dcmstress_exe()) + " run " + shell_quote(file) + " --out " + shell_quote(out) + " -q " + flags;
 }
 
 /// Runs the campaign under mpirun; requires success.

@@ -73,7 +73,8 @@ TEST_CASE("an injected failure is recorded as error and the others complete", "[
 
 TEST_CASE("kill -9 or Ctrl-C in the middle, then --resume, equals an uninterrupted run", "[cli][campaign]") {
   const std::string file = write_file("longer.toml", kLonger);
-  const fs::path whole = scratch_dir() / "whole", killed = scratch_dir() / "killed", stopped = scratch_dir() / "stopped";
+  const fs::path whole = scratch_dir() / "whole", killed = scratch_dir() / "killed",
+                 stopped = scratch_dir() / "stopped";
   run_ok(file, whole, "-j 2");
 
   interrupt_run(run_command(file, killed), killed, 4, SIGKILL);
@@ -117,7 +118,8 @@ TEST_CASE("a folder holding another campaign is refused unless --force; check ag
   const std::size_t at = raised.find("\nankle,180,180,26,26,") + 1;
   raised.replace(at, raised.find('\n', at) - at, "ankle,180,180,26,26,20,20,0,0,1.0000,0.8389,1.0000");
   const std::string baseline = write_file("baseline.csv", raised);
-  const auto regressed = run_cli("check " + shell_quote(out) + " --baseline " + shell_quote(baseline) + " --junit " + shell_quote(scratch_dir() / "junit.xml"));
+  const auto regressed = run_cli("check " + shell_quote(out) + " --baseline " + shell_quote(baseline) + " --junit " +
+                                 shell_quote(scratch_dir() / "junit.xml"));
   CHECK(regressed.status == 3);
   CHECK_THAT(regressed.out, Contains("REGRESSION ankle,180,180,26,26"));
   CHECK_THAT(read_file(scratch_dir() / "junit.xml"), Contains("failures=\"1\""));
@@ -138,11 +140,13 @@ TEST_CASE("bad input exits with status 2 and writes nothing", "[cli][campaign]")
   rejects(kCampaign + "[tabel]\n", "", "bad.toml:12: tabel: unknown key (did you mean 'table'?");
   rejects("strategies = \"ankle\"\nseed = 1\n" + kCampaign.substr(kCampaign.find("[gait]")), "",
           "bad.toml:1: strategies: expected an array of at least 1 strings");
-  rejects(kCampaign + "walk_to_end = 1\n", "", "bad.toml:12: termination.walk_to_end: expected a boolean (true or false), got an integer");
+  rejects(kCampaign + "walk_to_end = 1\n", "",
+          "bad.toml:12: termination.walk_to_end: expected a boolean (true or false), got an integer");
   rejects(kCampaign + "[gait]\n", "", "TOML syntax error");
   rejects("samples = 0\n" + kCampaign, "", "bad.toml:1: samples: 0 is out of range (allowed: [1, 1e+06] (draws))");
-  rejects(kCampaign.substr(0, kCampaign.find("step = 1")) + "step = [1, 9]" + kCampaign.substr(kCampaign.find("step = 1") + 8), "",
-          "bad.toml: case 4 (push.step = 9,");
+  rejects(kCampaign.substr(0, kCampaign.find("step = 1")) + "step = [1, 9]" +
+              kCampaign.substr(kCampaign.find("step = 1") + 8),
+          "", "bad.toml: case 4 (push.step = 9,");
   rejects(kCampaign + "", "--shard 2/2", "--shard: '2/2' is not a shard (expected K/N with 0 <= K < N");
   rejects(kCampaign + "", "--inject-failure 8", "--inject-failure: the campaign has 8 episodes");
 }

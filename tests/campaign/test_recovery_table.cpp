@@ -63,13 +63,14 @@ TEST_CASE("records fall into their strategy's bins; errors are counted apart", "
   CHECK(t.cells[0][0][0].n == 1);
   CHECK(t.cells[0][0][0].recovered == 1);
   CHECK(t.cells[0][0][1].recovered == 0);
-  CHECK(t.cells[0][1][1].n == 0);       // 30 N s is in the last, closed bin
+  CHECK(t.cells[0][1][1].n == 0);  // 30 N s is in the last, closed bin
   CHECK(t.cells[0][1][1].errors == 1);
   CHECK(t.cells[1][1][1].n == 1);
   CHECK(t.totals[1].recovered == 2);
   CHECK(t.totals[1].n == 3);
   const std::string csv = recovery_csv(kSpec, t);
-  CHECK_THAT(csv, Catch::Matchers::StartsWith("strategy,push.direction_deg_low,push.direction_deg_high,push.impulse_low"));
+  CHECK_THAT(csv,
+             Catch::Matchers::StartsWith("strategy,push.direction_deg_low,push.direction_deg_high,push.impulse_low"));
   CHECK_THAT(csv, Catch::Matchers::Contains("ankle,90,90,15,30,1,0,1,0,0.0000,0.0000,0.7935"));
   CHECK_THAT(recovery_markdown(kSpec, t), Catch::Matchers::Contains("### ankle+stepping: recovered 2 of 3"));
 }
@@ -77,7 +78,8 @@ TEST_CASE("records fall into their strategy's bins; errors are counted apart", "
 TEST_CASE("an episodes.csv row reads back to the same row", "[recovery]") {
   const EpisodeRecord r = record(17, 1, 180, 12.345678901234567, Outcome::Fell);
   const std::string row = episodes_csv_row(kSpec, r);
-  CHECK_THAT(row, Catch::Matchers::StartsWith("17,ankle+stepping,3,SS,0.05,180,12.345678901234567,0.1,fell,pelvis_low,3.25,4.1,0,"));
+  CHECK_THAT(row, Catch::Matchers::StartsWith(
+                      "17,ankle+stepping,3,SS,0.05,180,12.345678901234567,0.1,fell,pelvis_low,3.25,4.1,0,"));
   CHECK_THAT(row, Catch::Matchers::Contains(",0.30000000000000004,"));
   CHECK_THAT(row, Catch::Matchers::EndsWith(",\n"));  // no swing touchdown error
   const EpisodeRecord back = parse_episodes_csv_row(kSpec, row.substr(0, row.size() - 1), "j.csv:2");
@@ -86,7 +88,8 @@ TEST_CASE("an episodes.csv row reads back to the same row", "[recovery]") {
   stumbled.swing_touchdown_error_x = -0.0875;
   const std::string stumbled_row = episodes_csv_row(kSpec, stumbled);
   CHECK_THAT(stumbled_row, Catch::Matchers::EndsWith(",-0.0875\n"));
-  const EpisodeRecord stumbled_back = parse_episodes_csv_row(kSpec, stumbled_row.substr(0, stumbled_row.size() - 1), "j.csv:3");
+  const EpisodeRecord stumbled_back =
+      parse_episodes_csv_row(kSpec, stumbled_row.substr(0, stumbled_row.size() - 1), "j.csv:3");
   CHECK(stumbled_back.swing_touchdown_error_x == -0.0875);
   CHECK_THROWS_AS(parse_episodes_csv_row(kSpec, "17,ankle,3", "j.csv:2"), dcmstress::InputError);
   const EpisodeRecord e = error_record(3, 0, r.values, "bad, \"quoted\"\nthing");
@@ -111,16 +114,18 @@ TEST_CASE("a table binned by the swing touchdown error leaves episodes without o
     return r;
   };
   const std::vector<EpisodeRecord> records{
-      stumbled(0, 0, 20, Outcome::Recovered, -0.09), stumbled(1, 1, 20, Outcome::Fell, -0.09),
-      stumbled(2, 0, 10, Outcome::Recovered, -0.05), stumbled(3, 1, 10, Outcome::Fell, std::nullopt),
+      stumbled(0, 0, 20, Outcome::Recovered, -0.09),
+      stumbled(1, 1, 20, Outcome::Fell, -0.09),
+      stumbled(2, 0, 10, Outcome::Recovered, -0.05),
+      stumbled(3, 1, 10, Outcome::Fell, std::nullopt),
   };
   const RecoveryTable t = recovery_table(spec, records);
   REQUIRE(t.y_bins.size() == 2);
-  CHECK(t.cells[0][1][0].n == 1);         // ankle, 20 N s, [-0.1, -0.08)
+  CHECK(t.cells[0][1][0].n == 1);  // ankle, 20 N s, [-0.1, -0.08)
   CHECK(t.cells[0][1][0].recovered == 1);
   CHECK(t.cells[1][1][0].n == 1);
   CHECK(t.cells[1][1][0].recovered == 0);
-  CHECK(t.cells[0][0][1].n == 1);         // ankle, 10 N s, [-0.08, 0]
+  CHECK(t.cells[0][0][1].n == 1);                       // ankle, 10 N s, [-0.08, 0]
   CHECK(t.cells[1][0][0].n + t.cells[1][0][1].n == 0);  // fell before touchdown: in no bin
   CHECK(t.totals[1].n == 2);
 }

@@ -19,8 +19,7 @@ const Footstep kRight{Eigen::Vector3d(0.0, -0.1, 0.0), 0.0, Side::Right};
 /// Lateral distance of footstep k from footstep k-1 in the frame of k-1,
 /// positive toward k's own side.
 double lateral_gap(const FootstepPlan& plan, std::size_t k) {
-  const Eigen::Vector2d d =
-      yaw_rotation(plan[k - 1].yaw).transpose() * (plan[k].p_W - plan[k - 1].p_W).head<2>();
+  const Eigen::Vector2d d = yaw_rotation(plan[k - 1].yaw).transpose() * (plan[k].p_W - plan[k - 1].p_W).head<2>();
   return plan[k].side == Side::Left ? d.y() : -d.y();
 }
 }  // namespace
@@ -37,8 +36,7 @@ TEST_CASE("forward gait: alternating sides, step length, closing step", "[gait]"
     CHECK(plan[k].side != plan[k - 1].side);
     CHECK(lateral_gap(plan, k) == Approx(0.2));
   }
-  for (std::size_t k = 2; k < plan.size() - 1; ++k)
-    CHECK(plan[k].p_W.x() - plan[k - 1].p_W.x() == Approx(0.15));
+  for (std::size_t k = 2; k < plan.size() - 1; ++k) CHECK(plan[k].p_W.x() - plan[k - 1].p_W.x() == Approx(0.15));
   CHECK(plan[plan.size() - 1].p_W.x() == Approx(plan[plan.size() - 2].p_W.x()));
 }
 

@@ -13,8 +13,12 @@ TEST_CASE("quintic meets both boundary samples", "[quintic]") {
   for (int trial = 0; trial < 20; ++trial) {
     Sample<3> from, to;
     for (int k = 0; k < 3; ++k) {
-      from.p[k] = u(rng); from.v[k] = u(rng); from.a[k] = u(rng);
-      to.p[k] = u(rng); to.v[k] = u(rng); to.a[k] = u(rng);
+      from.p[k] = u(rng);
+      from.v[k] = u(rng);
+      from.a[k] = u(rng);
+      to.p[k] = u(rng);
+      to.v[k] = u(rng);
+      to.a[k] = u(rng);
     }
     const double T = 0.2 + std::abs(u(rng));
     const Quintic<3> q(from, to, T);
@@ -30,8 +34,12 @@ TEST_CASE("quintic meets both boundary samples", "[quintic]") {
 
 TEST_CASE("quintic derivatives agree with central differences", "[quintic]") {
   Sample<1> from, to;
-  from.p << 0.3; from.v << -1.0; from.a << 2.0;
-  to.p << 1.1; to.v << 0.5; to.a << -3.0;
+  from.p << 0.3;
+  from.v << -1.0;
+  from.a << 2.0;
+  to.p << 1.1;
+  to.v << 0.5;
+  to.a << -3.0;
   const Quintic<1> q(from, to, 0.7);
   const double h = 1e-6;
   for (double t = 0.05; t < 0.7; t += 0.1) {

@@ -33,11 +33,11 @@ control::ControllerConfig config_with(control::Strategy strategy) {
 /// planned one plus `xi_offset` from the start of step 1.
 struct Run {
   dcm::FootstepPlan plan_after{8};
-  double max_xi_ref_step = 0.0;       ///< m, largest tick-to-tick change of xi_ref late in the swing
-  double touchdown_xi_ref_step = 0.0; ///< m, the change on the touchdown tick
+  double max_xi_ref_step = 0.0;        ///< m, largest tick-to-tick change of xi_ref late in the swing
+  double touchdown_xi_ref_step = 0.0;  ///< m, the change on the touchdown tick
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
-  control::SwingReference ds_swing;   ///< the landing foot's reference on the last tick (double support)
-  double ds_time = 0.0;               ///< s into the double support on that tick
+  control::SwingReference ds_swing;  ///< the landing foot's reference on the last tick (double support)
+  double ds_time = 0.0;              ///< s into the double support on that tick
 };
 
 Run run(control::Strategy strategy, double swing_error, const Eigen::Vector2d& xi_offset) {

@@ -100,7 +100,8 @@ TEST_CASE("double support: the support region is the hull of both feet", "[wrenc
   CHECK_FALSE(distribute_wrench({}, F, Eigen::Vector3d::Zero(), kCom, f).cmp_saturated);
   // Far ahead of both feet: moved onto the front edge of the hull.
   const Eigen::Vector3d com(0.0, 0.03, 0.87);
-  const WrenchDistribution d = distribute_wrench({}, Eigen::Vector3d(-200.0, 0.0, kMass * kG), Eigen::Vector3d::Zero(), com, f);
+  const WrenchDistribution d =
+      distribute_wrench({}, Eigen::Vector3d(-200.0, 0.0, kMass * kG), Eigen::Vector3d::Zero(), com, f);
   CHECK(d.cmp_saturated);
   CHECK(d.cop_W.x() == Approx(0.095));
   CHECK(d.cop_W.y() == Approx(0.03));

@@ -10,8 +10,8 @@ using namespace dcmstress::dcm;
 namespace {
 
 ConvexPolygon hexagon() {
-  const std::vector<Eigen::Vector2d> pts{{0.3, 0.0}, {0.15, 0.2}, {-0.1, 0.22}, {-0.25, 0.0},
-                                         {-0.1, -0.2}, {0.2, -0.15}, {0.0, 0.0}, {0.05, 0.1}};
+  const std::vector<Eigen::Vector2d> pts{{0.3, 0.0},   {0.15, 0.2},  {-0.1, 0.22}, {-0.25, 0.0},
+                                         {-0.1, -0.2}, {0.2, -0.15}, {0.0, 0.0},   {0.05, 0.1}};
   return ConvexPolygon::from_vertices(pts);
 }
 
@@ -75,8 +75,10 @@ TEST_CASE("H- and V-representations describe the same polygon") {
   }
   const std::vector<HalfPlane> open{{Eigen::Vector2d(1, 0), 1.0}, {Eigen::Vector2d(0, 1), 1.0}};
   CHECK_THROWS_AS(ConvexPolygon::from_half_planes(open), std::invalid_argument);
-  const std::vector<HalfPlane> empty{{Eigen::Vector2d(1, 0), -1.0}, {Eigen::Vector2d(-1, 0), -1.0},
-                                     {Eigen::Vector2d(0, 1), 1.0}, {Eigen::Vector2d(0, -1), 1.0}};
+  const std::vector<HalfPlane> empty{{Eigen::Vector2d(1, 0), -1.0},
+                                     {Eigen::Vector2d(-1, 0), -1.0},
+                                     {Eigen::Vector2d(0, 1), 1.0},
+                                     {Eigen::Vector2d(0, -1), 1.0}};
   CHECK_THROWS_AS(ConvexPolygon::from_half_planes(empty), std::invalid_argument);
 }
 

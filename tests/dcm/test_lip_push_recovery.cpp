@@ -17,10 +17,10 @@ using namespace dcmstress::dcm;
 
 namespace {
 
-constexpr double kMass = 76.4;                // kg, TORO
-constexpr double kFootHalfLength = 0.095;     // m, TORO's 19 cm x 9.5 cm sole
-constexpr double kFootHalfWidth = 0.0475;     // m
-constexpr double kDt = 0.001;                 // s
+constexpr double kMass = 76.4;             // kg, TORO
+constexpr double kFootHalfLength = 0.095;  // m, TORO's 19 cm x 9.5 cm sole
+constexpr double kFootHalfWidth = 0.0475;  // m
+constexpr double kDt = 0.001;              // s
 
 FootstepPlan straight_walk(std::size_t n) {
   FootstepPlan plan(n);
@@ -82,8 +82,7 @@ bool recovers(double impulse, double direction, bool stepping) {
   const double t_end = planned.duration() + 2.0;
   for (double t = -5.0; t < t_end; t += kDt) {
     const Phase phase = planned.phase(t);
-    if (last && last->adjusted_footstep && previous.support == Support::Single &&
-        phase.support == Support::Double) {
+    if (last && last->adjusted_footstep && previous.support == Support::Single && phase.support == Support::Double) {
       land_footstep(plan, *last->adjusted_footstep, last->p_W_adjusted);
       planned.update(plan);
     }

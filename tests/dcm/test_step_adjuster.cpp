@@ -94,6 +94,5 @@ TEST_CASE("nothing is adjustable in the final double support") {
 
 TEST_CASE("the adjuster rejects a virtual foot it cannot sum") {
   const std::vector<Eigen::Vector2d> segment{{0.0, 0.0}, {0.1, 0.0}};
-  CHECK_THROWS_AS(StepAdjuster(test::example_timing(), ConvexPolygon::from_vertices(segment)),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(StepAdjuster(test::example_timing(), ConvexPolygon::from_vertices(segment)), std::invalid_argument);
 }

@@ -29,7 +29,7 @@ TEST_CASE("with the adapted waypoint the reference is continuous at touchdown") 
   ReferenceGenerator swinging(timing, 16);
   const Eigen::Vector3d r_W_err = p_W_touchdown - plan[i + 1].p_W;
   swinging.update(plan, VrpWaypointOverride{i + 1, stumble_adapted_vrp(plan[i + 1].p_W + dz, r_W_err, timing.t_ss,
-                                                                      timing.t_ss)});
+                                                                       timing.t_ss)});
   const Eigen::Vector3d xi_before = swinging.evaluate(Phase{i, Support::Single, timing.t_ss}).xi_W;
 
   FootstepPlan landed = plan;

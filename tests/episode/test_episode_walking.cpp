@@ -43,7 +43,7 @@ double max_touchdown_yaw_error(const EpisodeResult& r) {
 void check_walk(const EpisodeSpec& spec) {
   const EpisodeResult r = run_episode(toro(), spec);
   INFO("reason " << r.reason << ", rms " << r.rms_dcm_error << ", max touchdown error " << max_touchdown_error(r)
-                  << " m, " << max_touchdown_yaw_error(r) << " rad");
+                 << " m, " << max_touchdown_yaw_error(r) << " rad");
   REQUIRE(r.outcome == Outcome::Recovered);
   CHECK(r.steps_completed == spec.gait.steps + 1);
   CHECK(max_touchdown_error(r) < 0.02);

@@ -10,9 +10,9 @@
 #include "dcmstress/input_error.hpp"
 
 using dcmstress::InputError;
+using dcmstress::dcm::Side;
 using dcmstress::episode::parse_footstep_csv;
 using dcmstress::episode::read_footstep_csv;
-using dcmstress::dcm::Side;
 
 namespace {
 

@@ -56,7 +56,8 @@ TEST_CASE("the same input's results are refused unless resumed", "[output_folder
   const Scratch s;
   prepare_output_folder(s.out, "A", s.input, ExistingResults::Refuse, kFiles);
   std::ofstream(s.out / "episodes.csv") << "rows\n";
-  CHECK_THAT(error_of(s, "A", ExistingResults::Refuse), Catch::Matchers::Contains("holds results of this campaign (--resume"));
+  CHECK_THAT(error_of(s, "A", ExistingResults::Refuse),
+             Catch::Matchers::Contains("holds results of this campaign (--resume"));
   CHECK(error_of(s, "A", ExistingResults::Resume).empty());
   CHECK(read_text_file(s.out / "episodes.csv") == "rows\n");
 }
@@ -82,7 +83,8 @@ TEST_CASE("a non-empty folder without results, or a file, is never used", "[outp
   const Scratch s;
   fs::create_directories(s.out);
   std::ofstream(s.out / "thesis.tex") << "\\begin{document}\n";
-  CHECK_THAT(error_of(s, "A", ExistingResults::Resume), Catch::Matchers::Contains("is not empty and holds no campaign"));
+  CHECK_THAT(error_of(s, "A", ExistingResults::Resume),
+             Catch::Matchers::Contains("is not empty and holds no campaign"));
   CHECK_FALSE(fs::exists(s.out / "campaign.json"));
   fs::remove_all(s.out);
   std::ofstream(s.out) << "a file";

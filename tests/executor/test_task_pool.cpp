@@ -64,10 +64,12 @@ TEST_CASE("a raised stop flag starts no task; running ones finish", "[task_pool]
   TaskQueue queue(indices(50));
   std::atomic<bool> stop{false};
   std::atomic<int> ran{0};
-  run_task_pool(queue, [&](std::size_t i) {
-    ++ran;
-    if (i == 4) stop = true;
-  }, {1, &stop});
+  run_task_pool(queue,
+                [&](std::size_t i) {
+                  ++ran;
+                  if (i == 4) stop = true;
+                },
+                {1, &stop});
   CHECK(ran == 5);
   CHECK(queue.next() == std::optional<std::size_t>{5});
 }
@@ -75,9 +77,12 @@ TEST_CASE("a raised stop flag starts no task; running ones finish", "[task_pool]
 TEST_CASE("a task's exception stops the pool and is rethrown", "[task_pool]") {
   TaskQueue queue(indices(1000));
   std::atomic<int> ran{0};
-  CHECK_THROWS_WITH(run_task_pool(queue, [&](std::size_t i) {
-    ++ran;
-    if (i == 10) throw std::runtime_error("disk full");
-  }, {2, nullptr}), "disk full");
+  CHECK_THROWS_WITH(run_task_pool(queue,
+                                  [&](std::size_t i) {
+                                    ++ran;
+                                    if (i == 10) throw std::runtime_error("disk full");
+                                  },
+                                  {2, nullptr}),
+                    "disk full");
   CHECK(ran < 1000);
 }

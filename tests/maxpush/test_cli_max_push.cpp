@@ -53,12 +53,14 @@ TEST_CASE("max-push: -j 1, -j 2 and Ctrl-C then --resume give byte-identical res
   search_ok(file, two, "-j 2");
   require_same_results(one, two);
   const std::string csv = read_file(one / "max_push.csv");
-  CHECK(csv.starts_with("strategy,direction_deg,step,support,offset,campaign_timing,phase_sample,max_recovered,min_fell,"
-                        "censored,tolerance,episodes,errors\nankle,90,1,SS,0.05,1,0,"));
+  CHECK(
+      csv.starts_with("strategy,direction_deg,step,support,offset,campaign_timing,phase_sample,max_recovered,min_fell,"
+                      "censored,tolerance,episodes,errors\nankle,90,1,SS,0.05,1,0,"));
   CHECK_THAT(csv, Contains("\nankle+stepping,180,1,SS,0.25,0,1,"));
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 9);
   CHECK_THAT(read_file(one / "max_push.svg"), Contains("0&#176; forward"));
-  CHECK_THAT(read_file(one / "report.md"), Contains("| direction [deg] | at the campaign timing [N s] | min | median | max"));
+  CHECK_THAT(read_file(one / "report.md"),
+             Contains("| direction [deg] | at the campaign timing [N s] | min | median | max"));
 
   // Ctrl-C after a few episodes: status 130, no results; a torn last journal row; --resume runs only the rest.
   const std::size_t episodes = count_lines(one / "max_push_journal.csv") - 1;
@@ -72,13 +74,15 @@ TEST_CASE("max-push: -j 1, -j 2 and Ctrl-C then --resume give byte-identical res
   const auto refused = run_cli("max-push " + shell_quote(file) + " --out " + shell_quote(stopped) + " -q");
   CHECK(refused.status == 2);
   CHECK_THAT(refused.err, Contains("--resume to continue them"));
-  const auto resumed = run_cli("max-push " + shell_quote(file) + " --out " + shell_quote(stopped) + " -q -j 2 --resume");
+  const auto resumed =
+      run_cli("max-push " + shell_quote(file) + " --out " + shell_quote(stopped) + " -q -j 2 --resume");
   INFO(resumed.err);
   REQUIRE(resumed.status == 0);
   CHECK_THAT(resumed.out, Contains("(8 searches, " + std::to_string(episodes - kept) + " episodes run now)"));
   require_same_results(one, stopped);
 
-  const auto self = run_cli("check " + shell_quote(one) + " --baseline " + shell_quote(two) + " --junit " + shell_quote(scratch_dir() / "self.xml"));
+  const auto self = run_cli("check " + shell_quote(one) + " --baseline " + shell_quote(two) + " --junit " +
+                            shell_quote(scratch_dir() / "self.xml"));
   INFO(self.out << self.err);
   CHECK(self.status == 0);
   CHECK_THAT(self.out, Contains("8 of 8 max pushes within the allowed drop"));
@@ -88,7 +92,8 @@ TEST_CASE("max-push: -j 1, -j 2 and Ctrl-C then --resume give byte-identical res
   const std::size_t at = raised.find("\nankle,180,1,SS,0.05,1,0,") + 1;
   raised.replace(at, raised.find('\n', at) - at, "ankle,180,1,SS,0.05,1,0,60,61,none,8,9,0");
   const std::string baseline = write_file("max_push.csv", raised);
-  const auto regressed = run_cli("check " + shell_quote(one) + " --baseline " + shell_quote(baseline) + " --junit " + shell_quote(scratch_dir() / "junit.xml"));
+  const auto regressed = run_cli("check " + shell_quote(one) + " --baseline " + shell_quote(baseline) + " --junit " +
+                                 shell_quote(scratch_dir() / "junit.xml"));
   CHECK(regressed.status == 3);
   CHECK_THAT(regressed.out, Contains("REGRESSION ankle,180,1,SS,0.05: max recovered"));
   const std::string xml = read_file(scratch_dir() / "junit.xml");
@@ -114,8 +119,10 @@ TEST_CASE("max-push: bad input exits with status 2 naming the key and writes not
     std::string text = kSearch;
     return text.replace(text.find(from), from.size(), to);
   };
-  rejects("max-push", kSearch + "tolrance = 1\n", "bad.toml:15: max_push.tolrance: unknown key (did you mean 'tolerance'?");
-  rejects("max-push", replaced("[termination]", "impulse = 20\n[termination]"), "bad.toml:8: push.impulse: not used by max-push");
+  rejects("max-push", kSearch + "tolrance = 1\n",
+          "bad.toml:15: max_push.tolrance: unknown key (did you mean 'tolerance'?");
+  rejects("max-push", replaced("[termination]", "impulse = 20\n[termination]"),
+          "bad.toml:8: push.impulse: not used by max-push");
   rejects("max-push", replaced("max = 36", "max = 2"), "bad.toml:12: max_push.max: the range needs min < max");
   rejects("max-push", kSearch + "phase_steps = [9]\n",
           "bad.toml: max_push: the sampled timing (step 9 SS offset 0.25 s): push.at: step 9 does not exist");

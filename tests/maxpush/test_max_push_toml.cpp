@@ -7,10 +7,10 @@
 
 #include <string>
 
+#include "../input_error_message.hpp"
 #include "dcmstress/campaign/campaign_toml.hpp"
 #include "dcmstress/maxpush/max_push_output.hpp"
 #include "dcmstress/maxpush/max_push_toml.hpp"
-#include "../input_error_message.hpp"
 
 using Catch::Matchers::Contains;
 using namespace dcmstress::maxpush;
@@ -57,7 +57,8 @@ TEST_CASE("a campaign without [max_push] searches its own timing with the defaul
 }
 
 TEST_CASE("[max_push] sets the range and samples the phases of the given steps", "[max_push_toml]") {
-  const MaxPushSpec spec = parse(kPush + "[max_push]\nmin = 2\nmax = 50\ntolerance = 1\nphase_steps = [2, 3]\nss_phases = 5\nds_phases = 2\n");
+  const MaxPushSpec spec = parse(
+      kPush + "[max_push]\nmin = 2\nmax = 50\ntolerance = 1\nphase_steps = [2, 3]\nss_phases = 5\nds_phases = 2\n");
   CHECK(spec.range.min == 2.0);
   CHECK(spec.range.max == 50.0);
   CHECK(spec.range.tolerance == 1.0);
@@ -84,21 +85,29 @@ TEST_CASE("[max_push] sets the range and samples the phases of the given steps",
 
 TEST_CASE("bad max-push campaigns name file, line and key", "[max_push_toml]") {
   CHECK_THAT(error_of(kPush + "impulse = 20\n"), Contains("m.toml:7: push.impulse: not used by max-push"));
-  CHECK_THAT(error_of(kPush + "[max_push]\ntolrance = 1\n"), Contains("m.toml:8: max_push.tolrance: unknown key (did you mean 'tolerance'?"));
-  CHECK_THAT(error_of(kPush + "[max_push]\nmin = 30\nmax = 20\n"), Contains("m.toml:9: max_push.max: the range needs min < max"));
+  CHECK_THAT(error_of(kPush + "[max_push]\ntolrance = 1\n"),
+             Contains("m.toml:8: max_push.tolrance: unknown key (did you mean 'tolerance'?"));
+  CHECK_THAT(error_of(kPush + "[max_push]\nmin = 30\nmax = 20\n"),
+             Contains("m.toml:9: max_push.max: the range needs min < max"));
   CHECK_THAT(error_of(kPush + "[max_push]\nmin = 0\n"), Contains("m.toml:8: max_push.min: 0 is out of range"));
-  CHECK_THAT(error_of(kPush + "[max_push]\ntolerance = 80\n"), Contains("max_push.tolerance: must be less than max - min"));
+  CHECK_THAT(error_of(kPush + "[max_push]\ntolerance = 80\n"),
+             Contains("max_push.tolerance: must be less than max - min"));
   CHECK_THAT(error_of(kPush + "[max_push]\nss_phases = 2.5\n"), Contains("max_push.ss_phases: must be a whole number"));
-  CHECK_THAT(error_of(kPush + "[max_push]\nphase_steps = [3]\n"), Contains("max_push.phase_steps: sampled only with ss_phases or ds_phases"));
+  CHECK_THAT(error_of(kPush + "[max_push]\nphase_steps = [3]\n"),
+             Contains("max_push.phase_steps: sampled only with ss_phases or ds_phases"));
   CHECK_THAT(error_of(kPush + "[max_push]\nss_phases = 1\nphase_steps = [3, 3]\n"), Contains("step 3 is listed twice"));
-  CHECK_THAT(error_of(kPush + "offset = [0.05, 0.1]\n"), Contains("m.toml:7: push.offset: max-push takes one value here"));
-  CHECK_THAT(error_of("strategies = [\"ankle\"]\n[push]\nstep = 3\ndirection_deg = { distribution = \"uniform\", min = 0, max = 90 }\n"),
-             Contains("push.direction_deg: max-push takes a direction, a list or a grid"));
+  CHECK_THAT(error_of(kPush + "offset = [0.05, 0.1]\n"),
+             Contains("m.toml:7: push.offset: max-push takes one value here"));
+  CHECK_THAT(
+      error_of(
+          "strategies = [\"ankle\"]\n[push]\nstep = 3\ndirection_deg = { distribution = \"uniform\", min = 0, max = 90 }\n"),
+      Contains("push.direction_deg: max-push takes a direction, a list or a grid"));
   CHECK_THAT(error_of(kPush + "[table]\nx = \"push.step\"\n"), Contains("m.toml:7: table: not used by max-push"));
   CHECK_THAT(error_of("samples = 2\n" + kPush), Contains("m.toml:1: samples: not used by max-push"));
   CHECK_THAT(error_of("strategies = [\"ankle\"]\n[swing_disturbance]\nstep = 3\ndirection_deg = 0\n"),
              Contains("push: missing: max-push searches the impulse of a [push]"));
 
-  const std::string run_error = input_error_message([] { parse_campaign_spec(kPush + "impulse = 20\n[max_push]\n", "r.toml"); });
+  const std::string run_error =
+      input_error_message([] { parse_campaign_spec(kPush + "impulse = 20\n[max_push]\n", "r.toml"); });
   CHECK_THAT(run_error, Contains("r.toml:8: max_push: a max-push campaign: search it with `dcmstress max-push`"));
 }

@@ -1,8 +1,9 @@
+#include <catch2/catch.hpp>
+
 #include <algorithm>
 #include <random>
 
 #include <Eigen/Cholesky>
-#include <catch2/catch.hpp>
 
 #include "dcmstress/model/center_of_mass.hpp"
 #include "dcmstress/model/dynamics.hpp"
@@ -43,7 +44,8 @@ BodyMotion body_motion(const Model& model, const Eigen::VectorXd& q, const Eigen
   for (std::size_t i = 0; i < model.bodies().size(); ++i) {
     const Inertia& inertia = model.bodies()[i].inertia;
     const Eigen::Vector3d c = at.X_W_body[i] * inertia.p_B_com;
-    const Eigen::Vector3d c_dot = (plus.X_W_body[i] * inertia.p_B_com - minus.X_W_body[i] * inertia.p_B_com) / (2.0 * h);
+    const Eigen::Vector3d c_dot =
+        (plus.X_W_body[i] * inertia.p_B_com - minus.X_W_body[i] * inertia.p_B_com) / (2.0 * h);
     const Eigen::Vector3d w = test::angular_difference(plus.X_W_body[i].linear(), minus.X_W_body[i].linear(), h);
     const Eigen::Matrix3d R = at.X_W_body[i].linear();
     const Eigen::Matrix3d I_W = R * inertia.I_com_B * R.transpose();

@@ -1,8 +1,8 @@
+#include <catch2/catch.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
-
-#include <catch2/catch.hpp>
 
 #include "dcmstress/model/configuration.hpp"
 #include "dcmstress/model/kinematics.hpp"

@@ -5,10 +5,10 @@
 // operator new and malloc (not under AddressSanitizer, which owns the
 // allocator; there Eigen's guard alone checks).
 
+#include <catch2/catch.hpp>
+
 #include <cmath>
 #include <random>
-
-#include <catch2/catch.hpp>
 
 #include "dcmstress/model/center_of_mass.hpp"
 #include "dcmstress/model/configuration.hpp"

@@ -13,8 +13,13 @@ namespace test = dcmstress::test;
 namespace {
 
 StanceSpec toro_stance(const Model& model, double knee_bend, double step_width) {
-  return StanceSpec{*model.find_frame("l_sole"), *model.find_frame("r_sole"), *model.find_joint("l_knee"),
-                    *model.find_joint("r_knee"), knee_bend, step_width, {}};
+  return StanceSpec{*model.find_frame("l_sole"),
+                    *model.find_frame("r_sole"),
+                    *model.find_joint("l_knee"),
+                    *model.find_joint("r_knee"),
+                    knee_bend,
+                    step_width,
+                    {}};
 }
 
 }  // namespace

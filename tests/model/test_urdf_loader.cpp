@@ -1,11 +1,10 @@
+#include <catch2/catch.hpp>
+
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include <catch2/catch.hpp>
-
 #include "../input_error_message.hpp"
-
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/model/urdf_loader.hpp"
 #include "dcmstress/test/toro.hpp"
@@ -22,19 +21,16 @@ TEST_CASE("TORO has 27 joints in the shared depth-first, name-sorted order") {
   CHECK(model.bodies().front().name == "pelvis");
   // Pelvis children sorted by joint name: l_hip_roll < r_hip_roll < waist_yaw;
   // torso children: l_arm_j1 < neck_yaw < r_arm_j1.
-  const std::vector<std::string> expected{
-      "l_hip_roll", "l_hip_pitch", "l_hip_yaw", "l_knee", "l_ankle_roll", "l_ankle_pitch",
-      "r_hip_roll", "r_hip_pitch", "r_hip_yaw", "r_knee", "r_ankle_roll", "r_ankle_pitch",
-      "waist_yaw",
-      "l_arm_j1", "l_arm_j2", "l_arm_j3", "l_arm_j4", "l_arm_j5", "l_arm_j6",
-      "neck_yaw", "neck_pitch",
-      "r_arm_j1", "r_arm_j2", "r_arm_j3", "r_arm_j4", "r_arm_j5", "r_arm_j6"};
+  const std::vector<std::string> expected{"l_hip_roll",    "l_hip_pitch",   "l_hip_yaw",   "l_knee",    "l_ankle_roll",
+                                          "l_ankle_pitch", "r_hip_roll",    "r_hip_pitch", "r_hip_yaw", "r_knee",
+                                          "r_ankle_roll",  "r_ankle_pitch", "waist_yaw",   "l_arm_j1",  "l_arm_j2",
+                                          "l_arm_j3",      "l_arm_j4",      "l_arm_j5",    "l_arm_j6",  "neck_yaw",
+                                          "neck_pitch",    "r_arm_j1",      "r_arm_j2",    "r_arm_j3",  "r_arm_j4",
+                                          "r_arm_j5",      "r_arm_j6"};
   CHECK(model.joint_names() == expected);
 }
 
-TEST_CASE("TORO weighs 76.4 kg") {
-  CHECK(test::load_toro_model().total_mass() == Approx(76.4).margin(0.1));
-}
+TEST_CASE("TORO weighs 76.4 kg") { CHECK(test::load_toro_model().total_mass() == Approx(76.4).margin(0.1)); }
 
 TEST_CASE("joint limits come from the URDF, the left hip roll mirrors the right") {
   const Model model = test::load_toro_model();
@@ -68,11 +64,13 @@ namespace {
 std::string small_urdf(const std::string& link1_inertial, const std::string& extra = "") {
   return R"(<robot name="small">
   <link name="base"><inertial><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
-  <link name="link1">)" + link1_inertial + R"(</link>
+  <link name="link1">)" +
+         link1_inertial + R"(</link>
   <joint name="j1" type="revolute">
     <parent link="base"/><child link="link1"/><origin xyz="0 0 0.5"/><axis xyz="0 1 0"/>
     <limit lower="-1" upper="1" effort="10" velocity="2"/>
-  </joint>)" + extra + "\n</robot>";
+  </joint>)" +
+         extra + "\n</robot>";
 }
 
 const std::string kGoodInertial =
@@ -163,8 +161,7 @@ TEST_CASE("malformed URDF is an InputError naming the file, the element and what
                Contains("bad.urdf") && Contains("not a valid URDF"));
   }
   SECTION("a missing file") {
-    CHECK_THAT(input_error_message([&] { build_model("robots/none/none.urdf"); }),
-               Contains("robots/none/none.urdf"));
+    CHECK_THAT(input_error_message([&] { build_model("robots/none/none.urdf"); }), Contains("robots/none/none.urdf"));
   }
   SECTION("an operational frame on a missing link") {
     const std::array<FrameSpec, 1> frames{FrameSpec{"l_sole", "l_foot", Eigen::Isometry3d::Identity()}};

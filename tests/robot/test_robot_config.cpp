@@ -1,3 +1,5 @@
+#include <catch2/catch.hpp>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -6,15 +8,12 @@
 #include <utility>
 #include <vector>
 
-#include <catch2/catch.hpp>
-
 #include "../input_error_message.hpp"
-
-#include "dcmstress/robot/robot_config.hpp"
-#include "dcmstress/robot/robot_model.hpp"
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/model/center_of_mass.hpp"
 #include "dcmstress/model/kinematics.hpp"
+#include "dcmstress/robot/robot_config.hpp"
+#include "dcmstress/robot/robot_model.hpp"
 
 using namespace dcmstress::robot;
 using Catch::Matchers::Contains;
@@ -93,8 +92,9 @@ TEST_CASE("robot.toml errors name the file, the line and the key") {
   const std::string file = (kToro / "robot.toml").string();
   SECTION("an unknown key, with the nearest valid one") {
     const std::string text = toro_toml_with("knee_bend = 1.00", "knee_bnd = 1.00");
-    CHECK_THAT(parse_error(text), Contains(file + ":" + std::to_string(line_of(text, "knee_bnd")) + ": stance.knee_bnd") &&
-                                      Contains("unknown key") && Contains("did you mean 'knee_bend'"));
+    CHECK_THAT(parse_error(text),
+               Contains(file + ":" + std::to_string(line_of(text, "knee_bnd")) + ": stance.knee_bnd") &&
+                   Contains("unknown key") && Contains("did you mean 'knee_bend'"));
   }
   SECTION("an unknown table") {
     CHECK_THAT(parse_error(toro_toml_with("[sim]", "[simulation]")),
@@ -127,7 +127,8 @@ TEST_CASE("robot.toml errors name the file, the line and the key") {
   }
   SECTION("a foot polygon that is not convex and counter-clockwise around the sole origin") {
     const std::string clockwise = "polygon = [[0.095, 0.0475], [0.095, -0.0475], [-0.095, -0.0475], [-0.095, 0.0475]]";
-    CHECK_THAT(parse_error(toro_toml_with("polygon = [[0.095, 0.0475], [-0.095, 0.0475], [-0.095, -0.0475], [0.095, -0.0475]]", clockwise)),
+    CHECK_THAT(parse_error(toro_toml_with(
+                   "polygon = [[0.095, 0.0475], [-0.095, 0.0475], [-0.095, -0.0475], [0.095, -0.0475]]", clockwise)),
                Contains("feet.left.polygon") && Contains("convex"));
   }
   SECTION("a URDF file that does not exist") {
@@ -158,7 +159,8 @@ TEST_CASE("robot.toml names checked against the URDF are errors naming the key")
                Contains(file.string()) && Contains("feet.left.link") && Contains("no link 'l_fot'"));
   }
   SECTION("an unknown knee joint") {
-    const RobotConfig config = parse_robot_config(toro_toml_with("right_knee = \"r_knee\"", "right_knee = \"r_kne\""), file, kToro);
+    const RobotConfig config =
+        parse_robot_config(toro_toml_with("right_knee = \"r_knee\"", "right_knee = \"r_kne\""), file, kToro);
     const auto model = build_robot_model(config);
     CHECK_THAT(input_error_message([&] { robot_nominal_stance(model, config); }),
                Contains("stance.right_knee") && Contains("'r_kne'"));
@@ -170,14 +172,14 @@ TEST_CASE("robot.toml names checked against the URDF are errors naming the key")
                Contains("stance.posture.r_arm_j9") && Contains("no revolute or continuous joint 'r_arm_j9'"));
   }
   SECTION("a DCM height far from the stance's CoM height") {
-    const RobotConfig config = parse_robot_config(toro_toml_with("com_height = 0.925", "com_height = 0.99"), file, kToro);
+    const RobotConfig config =
+        parse_robot_config(toro_toml_with("com_height = 0.925", "com_height = 0.99"), file, kToro);
     const auto model = build_robot_model(config);
     CHECK_THAT(input_error_message([&] { robot_nominal_stance(model, config); }),
                Contains("[stance]") && Contains("com_height 0.99 m differs"));
   }
   SECTION("a stance outside the joint limits") {
-    const RobotConfig config = parse_robot_config(
-        toro_toml_with("knee_bend = 1.00", "knee_bend = 0.1"), file, kToro);
+    const RobotConfig config = parse_robot_config(toro_toml_with("knee_bend = 1.00", "knee_bend = 0.1"), file, kToro);
     const auto model = build_robot_model(config);
     CHECK_THAT(input_error_message([&] { robot_nominal_stance(model, config); }),
                Contains("[stance]") && Contains("joint 'l_knee'") && Contains("outside its limits"));

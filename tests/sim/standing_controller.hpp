@@ -4,11 +4,12 @@
 /// of a robot on both soles (PD about a stance plus lib/model's gravity
 /// torques). TORO itself comes from tests/support (dcmstress/test/toro.hpp).
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
+
+#include <Eigen/Core>
 
 #include "dcmstress/model/data.hpp"
 #include "dcmstress/model/dynamics.hpp"

@@ -1,6 +1,7 @@
 // URDF -> rigid segments: fixed joints lumped, principal CoM frames, errors.
 
 #include <catch2/catch.hpp>
+
 #include <string>
 
 #include "robot_description.hpp"

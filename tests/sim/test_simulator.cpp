@@ -1,13 +1,15 @@
 // The Simulator on the small test biped: conventions, state round trips,
 // actuation limits, input errors, free fall, pushes and determinism.
 
-#include <Eigen/Geometry>
 #include <catch2/catch.hpp>
+
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <random>
 #include <thread>
+
+#include <Eigen/Geometry>
 
 #include "dcmstress/sim/simulator.hpp"
 #include "urdf_fixture.hpp"

@@ -2,6 +2,7 @@
 // the air, a push that fells it, and bit-identical repetitions.
 
 #include <catch2/catch.hpp>
+
 #include <vector>
 
 #include "dcmstress/sim/simulator.hpp"
@@ -10,9 +11,9 @@
 #include "urdf_fixture.hpp"
 
 using namespace dcmstress;
+using sim::test::load_urdf;
 using test::load_toro_model;
 using test::toro_urdf;
-using sim::test::load_urdf;
 
 namespace {
 

@@ -3,6 +3,7 @@
 // torques that hold a pinned robot still.
 
 #include <catch2/catch.hpp>
+
 #include <random>
 
 #include "dcmstress/model/center_of_mass.hpp"
@@ -13,9 +14,9 @@
 #include "urdf_fixture.hpp"
 
 using namespace dcmstress;
+using sim::test::load_urdf;
 using test::load_toro_model;
 using test::toro_urdf;
-using sim::test::load_urdf;
 
 namespace {
 

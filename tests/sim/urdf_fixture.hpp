@@ -3,12 +3,13 @@
 // source root, ctest's working directory); TORO's is test::toro_urdf()
 // (tests/support).
 
-#include <urdf_parser/urdf_parser.h>
-
-#include <Eigen/Core>
 #include <catch2/catch.hpp>
+
 #include <filesystem>
 #include <string>
+
+#include <Eigen/Core>
+#include <urdf_parser/urdf_parser.h>
 
 #include "dcmstress/input_error.hpp"
 

@@ -2,13 +2,13 @@
 // runner's status, output, timeout and signal paths, and the finite
 // differences on functions with known derivatives.
 
+#include <catch2/catch.hpp>
+
 #include <signal.h>
 
 #include <chrono>
 #include <cmath>
 #include <string>
-
-#include <catch2/catch.hpp>
 
 #include "dcmstress/test/cli_runner.hpp"
 #include "dcmstress/test/finite_difference.hpp"
@@ -43,12 +43,13 @@ TEST_CASE("a command past its timeout is killed", "[support]") {
 
 TEST_CASE("run_shell_interrupted signals the command once the condition holds", "[support]") {
   const std::string flag = (scratch_dir() / "flag").string();
-  const CliResult r = run_shell_interrupted("echo started > " + shell_quote(flag) + "; exec sleep 20",
-                                            has_lines(flag, 1), SIGINT, 10s);
+  const CliResult r =
+      run_shell_interrupted("echo started > " + shell_quote(flag) + "; exec sleep 20", has_lines(flag, 1), SIGINT, 10s);
   CHECK_FALSE(r.timed_out);
   CHECK(r.signal == SIGINT);
   CHECK(r.status == 128 + SIGINT);
-  const CliResult done = run_shell_interrupted("exit 4", [] { return false; }, SIGKILL);
+  const CliResult done = run_shell_interrupted(
+      "exit 4", [] { return false; }, SIGKILL);
   CHECK(done.status == 4);
 }
 

@@ -8,11 +8,11 @@
 
 #include "dcmstress/campaign/campaign_plan.hpp"
 #include "dcmstress/campaign/recovery_table.hpp"
+#include "dcmstress/control/strategy.hpp"
 #include "dcmstress/executor/manifest.hpp"
 #include "dcmstress/io/csv_fields.hpp"
 #include "dcmstress/io/svg_heat_map.hpp"
 #include "dcmstress/io/text_file.hpp"
-#include "dcmstress/control/strategy.hpp"
 
 namespace dcmstress::campaign {
 namespace {
@@ -31,7 +31,8 @@ nlohmann::json source_json(const Parameter& p) {
     for (double v : p.values()) values.push_back(p.labels.empty() ? nlohmann::json(v) : nlohmann::json(p.format(v)));
     return {{"values", values}};
   }
-  if (const auto* u = std::get_if<Uniform>(&p.source)) return {{"distribution", "uniform"}, {"min", u->min}, {"max", u->max}};
+  if (const auto* u = std::get_if<Uniform>(&p.source))
+    return {{"distribution", "uniform"}, {"min", u->min}, {"max", u->max}};
   const Normal& n = std::get<Normal>(p.source);
   return {{"distribution", "normal"}, {"mean", n.mean}, {"sd", n.sd}, {"min", n.min}, {"max", n.max}};
 }
@@ -41,8 +42,14 @@ nlohmann::json strategy_totals(const CampaignSpec& spec, const RecoveryTable& ta
   for (std::size_t s = 0; s < spec.strategies.size(); ++s) {
     const RecoveryCell& t = table.totals[s];
     const auto [lo, hi] = wilson_interval(t.recovered, t.n);
-    out.push_back({{"strategy", control::strategy_name(spec.strategies[s])}, {"n", t.n}, {"recovered", t.recovered},
-                   {"fell", t.n - t.recovered}, {"errors", t.errors}, {"rate", t.rate()}, {"ci_low", lo}, {"ci_high", hi}});
+    out.push_back({{"strategy", control::strategy_name(spec.strategies[s])},
+                   {"n", t.n},
+                   {"recovered", t.recovered},
+                   {"fell", t.n - t.recovered},
+                   {"errors", t.errors},
+                   {"rate", t.rate()},
+                   {"ci_low", lo},
+                   {"ci_high", hi}});
   }
   return out;
 }
@@ -84,18 +91,26 @@ std::string resolved_campaign_json(const CampaignSpec& spec) {
   j["samples"] = spec.samples;
   j["episodes"] = episode_count(spec);
   j["stand_time"] = b.stand_time;
-  j["gait"] = {{"steps", b.gait.steps}, {"step_length", b.gait.step_length}, {"step_lateral", b.gait.step_lateral},
+  j["gait"] = {{"steps", b.gait.steps},
+               {"step_length", b.gait.step_length},
+               {"step_lateral", b.gait.step_lateral},
                {"step_width", b.step_width ? nlohmann::json(*b.step_width) : nlohmann::json("robot stance")},
-               {"turn_rad", b.gait.turn}, {"t_ss", b.t_ss}, {"t_ds", b.t_ds}, {"swing_apex", b.swing_apex}};
-  j["termination"] = {{"settle_time", b.termination.settle_time}, {"walk_to_end", b.termination.walk_to_end},
-                      {"dcm_error_bound", b.termination.dcm_error_bound}, {"max_time", b.termination.max_time}};
+               {"turn_rad", b.gait.turn},
+               {"t_ss", b.t_ss},
+               {"t_ds", b.t_ds},
+               {"swing_apex", b.swing_apex}};
+  j["termination"] = {{"settle_time", b.termination.settle_time},
+                      {"walk_to_end", b.termination.walk_to_end},
+                      {"dcm_error_bound", b.termination.dcm_error_bound},
+                      {"max_time", b.termination.max_time}};
   if (b.push) {
     const Eigen::Vector3d& p = b.push->force.point;
     j["push"] = {{"link", b.push->link}, {"point", {p.x(), p.y(), p.z()}}};
   }
   if (b.swing_disturbance) {
     const Eigen::Vector3d& p = b.swing_disturbance->force.point;
-    j["swing_disturbance"] = {{"point", b.swing_disturbance->at_sole ? nlohmann::json("sole centre") : nlohmann::json({p.x(), p.y(), p.z()})}};
+    j["swing_disturbance"] = {{"point", b.swing_disturbance->at_sole ? nlohmann::json("sole centre")
+                                                                     : nlohmann::json({p.x(), p.y(), p.z()})}};
   }
   for (const Parameter& p : spec.parameters) j["parameters"][p.name] = source_json(p);
   j["table"] = {{"x", spec.x.parameter}, {"x_edges", spec.x.edges}, {"y", spec.y.parameter}, {"y_edges", spec.y.edges}};
@@ -137,7 +152,8 @@ std::string results_markdown(const CampaignSpec& spec, const std::vector<Episode
 }
 
 void write_results(const fs::path& out, const CampaignSpec& spec, std::vector<EpisodeRecord> records) {
-  std::sort(records.begin(), records.end(), [](const EpisodeRecord& a, const EpisodeRecord& b) { return a.index < b.index; });
+  std::sort(records.begin(), records.end(),
+            [](const EpisodeRecord& a, const EpisodeRecord& b) { return a.index < b.index; });
   std::string csv = episodes_csv_header(spec);
   for (const EpisodeRecord& r : records) csv += episodes_csv_row(spec, r);
   io::write_file_atomically(out / "episodes.csv", csv);
@@ -149,9 +165,10 @@ void write_results(const fs::path& out, const CampaignSpec& spec, std::vector<Ep
                                {"strategies", strategy_totals(spec, table)}};
   io::write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
 
-  std::string report = "# Campaign report\n\n" + std::to_string(records.size()) + " episodes, seed " + std::to_string(spec.seed) +
-                       "; recovery rate [Wilson 95 % interval] (n) per bin of " + spec.y.parameter + " (rows) and " +
-                       spec.x.parameter + " (columns); `error` episodes are left out of n.\n\n" + recovery_markdown(spec, table);
+  std::string report = "# Campaign report\n\n" + std::to_string(records.size()) + " episodes, seed " +
+                       std::to_string(spec.seed) + "; recovery rate [Wilson 95 % interval] (n) per bin of " +
+                       spec.y.parameter + " (rows) and " + spec.x.parameter +
+                       " (columns); `error` episodes are left out of n.\n\n" + recovery_markdown(spec, table);
   report += "## Plots\n\n";
   for (std::size_t s = 0; s < spec.strategies.size(); ++s) {
     io::HeatMap m = heat_map(spec, table, "Recovery rate, " + control::strategy_name(spec.strategies[s]));
@@ -161,15 +178,17 @@ void write_results(const fs::path& out, const CampaignSpec& spec, std::vector<Ep
     report += "![" + name + "](" + name + ")\n";
   }
   for (std::size_t s = 1; s < spec.strategies.size(); ++s) {
-    io::HeatMap m = heat_map(spec, table, "Recovery rate, " + control::strategy_name(spec.strategies[s]) + " minus " +
-                                          control::strategy_name(spec.strategies[0]));
+    io::HeatMap m = heat_map(spec, table,
+                             "Recovery rate, " + control::strategy_name(spec.strategies[s]) + " minus " +
+                                 control::strategy_name(spec.strategies[0]));
     m.values = rates(table, s);
     const auto base = rates(table, 0);
     for (std::size_t i = 0; i < m.values.size(); ++i)
       for (std::size_t j = 0; j < m.values[i].size(); ++j) m.values[i][j] -= base[i][j];
     m.min = -1.0;
     m.diverging = true;
-    const std::string name = "difference_" + file_name_of(spec.strategies[s]) + "_minus_" + file_name_of(spec.strategies[0]) + ".svg";
+    const std::string name =
+        "difference_" + file_name_of(spec.strategies[s]) + "_minus_" + file_name_of(spec.strategies[0]) + ".svg";
     io::write_file_atomically(out / name, io::render_heatmap_svg(m));
     report += "![" + name + "](" + name + ")\n";
   }

@@ -7,8 +7,8 @@
 
 #include "dcmstress/campaign/counter_random.hpp"
 #include "dcmstress/episode/episode_timeline.hpp"
-#include "dcmstress/io/csv_fields.hpp"
 #include "dcmstress/input_error.hpp"
+#include "dcmstress/io/csv_fields.hpp"
 
 namespace dcmstress::campaign {
 namespace {

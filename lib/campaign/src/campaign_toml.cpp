@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "dcmstress/campaign/campaign_document.hpp"
+#include "dcmstress/episode/episode_tables.hpp"
 #include "dcmstress/episode/episode_toml.hpp"
 #include "dcmstress/input_error.hpp"
-#include "dcmstress/episode/episode_tables.hpp"
 #include "dcmstress/io/text_file.hpp"
 
 namespace dcmstress::campaign {
@@ -46,7 +46,8 @@ std::vector<double> read_grid(io::StrictTomlTable& g, const std::string& key, co
   const double count = std::floor((stop - start) / step + 1e-9) + 1.0;
   if (count > static_cast<double>(kMaxListSize)) g.error("step", "the grid has more than 100000 values");
   std::vector<double> values;
-  for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) values.push_back(start + static_cast<double>(k) * step);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k)
+    values.push_back(start + static_cast<double>(k) * step);
   if (r.integer) require_integers(g, key, values);
   return values;
 }
@@ -54,19 +55,25 @@ std::vector<double> read_grid(io::StrictTomlTable& g, const std::string& key, co
 ParameterSource read_distribution(io::StrictTomlTable& d, const Range& r) {
   const std::string kind = d.string("distribution");
   if (kind == "uniform") {
-    if (d.has("mean") || d.has("sd")) d.error(d.has("mean") ? "mean" : "sd", "not a key of a uniform distribution (allowed: min, max)");
-    Uniform u{d.number("min", r.lower, r.upper, r.unit, r.open_lower), d.number("max", r.lower, r.upper, r.unit, r.open_lower)};
+    if (d.has("mean") || d.has("sd"))
+      d.error(d.has("mean") ? "mean" : "sd", "not a key of a uniform distribution (allowed: min, max)");
+    Uniform u{d.number("min", r.lower, r.upper, r.unit, r.open_lower),
+              d.number("max", r.lower, r.upper, r.unit, r.open_lower)};
     if (u.max < u.min) d.error("max", "must be >= min");
-    if (r.integer && (u.min != std::floor(u.min) || u.max != std::floor(u.max))) d.error("min", "the bounds of a step index must be whole numbers");
+    if (r.integer && (u.min != std::floor(u.min) || u.max != std::floor(u.max)))
+      d.error("min", "the bounds of a step index must be whole numbers");
     return u;
   }
   if (kind == "normal") {
     if (r.integer) d.error("distribution", "a step index takes a list, a grid or a uniform distribution (not normal)");
-    Normal n{d.number("mean", r.lower, r.upper, r.unit, r.open_lower), d.number("sd", 0.0, r.upper - r.lower, r.unit, true),
-             d.number("min", r.lower, r.upper, r.unit, r.open_lower), d.number("max", r.lower, r.upper, r.unit, r.open_lower)};
+    Normal n{d.number("mean", r.lower, r.upper, r.unit, r.open_lower),
+             d.number("sd", 0.0, r.upper - r.lower, r.unit, true),
+             d.number("min", r.lower, r.upper, r.unit, r.open_lower),
+             d.number("max", r.lower, r.upper, r.unit, r.open_lower)};
     if (n.max <= n.min) d.error("max", "must be > min");
     const double mass = standard_normal_cdf((n.max - n.mean) / n.sd) - standard_normal_cdf((n.min - n.mean) / n.sd);
-    if (mass < kMinNormalMass) d.error("min", "[min, max] holds less than 1 % of the normal's probability: move the bounds towards the mean");
+    if (mass < kMinNormalMass)
+      d.error("min", "[min, max] holds less than 1 % of the normal's probability: move the bounds towards the mean");
     return n;
   }
   d.error("distribution", "'" + kind + "' is not a distribution (allowed: uniform, normal)");
@@ -100,7 +107,8 @@ ParameterSource read_source(io::StrictTomlTable& t, const std::string& key, cons
   }
 }
 
-Parameter make_parameter(std::string prefix, const char* key, ParameterTarget target, bool swing, ParameterSource source) {
+Parameter make_parameter(std::string prefix, const char* key, ParameterTarget target, bool swing,
+                         ParameterSource source) {
   Parameter p;
   p.name = prefix + "." + key;
   p.target = target;
@@ -117,10 +125,12 @@ void read_perturbation(io::StrictTomlTable& t, bool swing, CampaignCommand comma
   if (!swing) {
     std::vector<double> phases{0.0};
     if (t.has("phase")) {
-      const std::vector<std::string> names =
-          t.type("phase") == toml::node_type::array ? t.strings("phase", 1) : std::vector<std::string>{t.string("phase")};
+      const std::vector<std::string> names = t.type("phase") == toml::node_type::array
+                                                 ? t.strings("phase", 1)
+                                                 : std::vector<std::string>{t.string("phase")};
       phases.clear();
-      for (const std::string& name : names) phases.push_back(episode::parse_support(name, t.where("phase")) == dcm::Support::Single ? 0.0 : 1.0);
+      for (const std::string& name : names)
+        phases.push_back(episode::parse_support(name, t.where("phase")) == dcm::Support::Single ? 0.0 : 1.0);
     }
     Parameter phase = make_parameter(prefix, "phase", ParameterTarget::Phase, swing, phases);
     phase.labels = {"SS", "DS"};  // indexed by the value
@@ -128,21 +138,28 @@ void read_perturbation(io::StrictTomlTable& t, bool swing, CampaignCommand comma
   }
   if (t.has("offset") && t.has("fraction")) t.error("fraction", "give one of offset [s] and fraction [of the phase]");
   if (t.has("fraction")) {
-    out.push_back(make_parameter(prefix, "fraction", ParameterTarget::Fraction, swing, read_source(t, "fraction", kFraction)));
+    out.push_back(
+        make_parameter(prefix, "fraction", ParameterTarget::Fraction, swing, read_source(t, "fraction", kFraction)));
   } else {
     out.push_back(make_parameter(prefix, "offset", ParameterTarget::Offset, swing,
-                                 t.has("offset") ? read_source(t, "offset", kOffset) : ParameterSource{std::vector<double>{0.05}}));
+                                 t.has("offset") ? read_source(t, "offset", kOffset)
+                                                 : ParameterSource{std::vector<double>{0.05}}));
   }
-  out.push_back(make_parameter(prefix, "direction_deg", ParameterTarget::DirectionDeg, swing, read_source(t, "direction_deg", kDirection)));
+  out.push_back(make_parameter(prefix, "direction_deg", ParameterTarget::DirectionDeg, swing,
+                               read_source(t, "direction_deg", kDirection)));
   if (command == CampaignCommand::Run)
-    out.push_back(make_parameter(prefix, "impulse", ParameterTarget::Impulse, swing, read_source(t, "impulse", kImpulse)));
+    out.push_back(
+        make_parameter(prefix, "impulse", ParameterTarget::Impulse, swing, read_source(t, "impulse", kImpulse)));
   out.push_back(make_parameter(prefix, "duration", ParameterTarget::Duration, swing,
-                               t.has("duration") ? read_source(t, "duration", kDuration) : ParameterSource{std::vector<double>{0.1}}));
+                               t.has("duration") ? read_source(t, "duration", kDuration)
+                                                 : ParameterSource{std::vector<double>{0.1}}));
 }
 
 /// The lowest and highest value a parameter can take.
 std::pair<double, double> span(const Parameter& p) {
-  if (p.is_list()) return {*std::min_element(p.values().begin(), p.values().end()), *std::max_element(p.values().begin(), p.values().end())};
+  if (p.is_list())
+    return {*std::min_element(p.values().begin(), p.values().end()),
+            *std::max_element(p.values().begin(), p.values().end())};
   if (const auto* u = std::get_if<Uniform>(&p.source)) return {u->min, u->max};
   const Normal& n = std::get<Normal>(p.source);
   return {n.min, n.max};
@@ -162,7 +179,8 @@ TableAxis read_axis(io::StrictTomlTable& t, const char* key, const char* edges_k
       t.error(edges_key, "bin edges must be strictly ascending");
     return axis;
   }
-  const auto p = std::find_if(parameters.begin(), parameters.end(), [&](const Parameter& q) { return q.name == axis.parameter; });
+  const auto p =
+      std::find_if(parameters.begin(), parameters.end(), [&](const Parameter& q) { return q.name == axis.parameter; });
   if (p == parameters.end()) {
     std::string names;
     for (const Parameter& q : parameters) names += (names.empty() ? "" : ", ") + q.name;
@@ -176,7 +194,8 @@ TableAxis read_axis(io::StrictTomlTable& t, const char* key, const char* edges_k
       t.error(edges_key, "bin edges must be strictly ascending");
     const auto [lo, hi] = span(*p);
     if (lo < axis.edges.front() || hi > axis.edges.back())
-      t.error(edges_key, "the edges must cover every value of " + axis.parameter + " (from " + p->format(lo) + " to " + p->format(hi) + ")");
+      t.error(edges_key, "the edges must cover every value of " + axis.parameter + " (from " + p->format(lo) + " to " +
+                             p->format(hi) + ")");
   } else if (!p->is_list()) {
     t.error(key, axis.parameter + " is a distribution: give " + edges_key + " (bin edges)");
   }
@@ -188,8 +207,10 @@ void reject_max_push_keys(const io::StrictTomlTable& root) {
   if (!root.has("push")) root.error("push", "missing: max-push searches the impulse of a [push]");
   if (root.has("swing_disturbance"))
     root.error("swing_disturbance", "not supported by max-push (it searches the impulse of the push alone)");
-  if (root.has("samples")) root.error("samples", "not used by max-push (no distributions; the push timings to sample go in [max_push])");
-  if (root.has("table")) root.error("table", "not used by max-push (its results are per strategy, direction and push timing)");
+  if (root.has("samples"))
+    root.error("samples", "not used by max-push (no distributions; the push timings to sample go in [max_push])");
+  if (root.has("table"))
+    root.error("table", "not used by max-push (its results are per strategy, direction and push timing)");
 }
 
 /// Max-push searches at one push timing and duration (the timings to sample
@@ -200,21 +221,25 @@ void require_single_timing(const io::StrictTomlTable& t, const std::vector<Param
     if (p.target == ParameterTarget::DirectionDeg) {
       if (!p.is_list()) t.error(key, "max-push takes a direction, a list or a grid (not a distribution)");
     } else if (!p.is_list() || p.values().size() != 1) {
-      t.error(key, "max-push takes one value here (the push timings to sample go in [max_push] phase_steps, ss_phases, ds_phases)");
+      t.error(
+          key,
+          "max-push takes one value here (the push timings to sample go in [max_push] phase_steps, ss_phases, ds_phases)");
     }
   }
 }
 
 }  // namespace
 
-CampaignSpec read_campaign_document(const toml::table& document, const std::filesystem::path& file, CampaignCommand command,
-                                    const CampaignExtras& extras) {
+CampaignSpec read_campaign_document(const toml::table& document, const std::filesystem::path& file,
+                                    CampaignCommand command, const CampaignExtras& extras) {
   io::StrictTomlTable root(document, file, "",
-                       {"robot", "strategies", "seed", "samples", "stand_time", "gait", "push", "swing_disturbance",
-                        "termination", "table", "max_push"});
+                           {"robot", "strategies", "seed", "samples", "stand_time", "gait", "push", "swing_disturbance",
+                            "termination", "table", "max_push"});
   const bool max_push = command == CampaignCommand::MaxPush;
   if (!max_push && root.has("max_push"))
-    root.error("max_push", "a max-push campaign: search it with `dcmstress max-push` (`dcmstress run` takes push.impulse and no [max_push])");
+    root.error(
+        "max_push",
+        "a max-push campaign: search it with `dcmstress max-push` (`dcmstress run` takes push.impulse and no [max_push])");
   if (max_push) reject_max_push_keys(root);
   CampaignSpec spec;
   episode::EpisodeSpec& base = spec.base;
@@ -222,7 +247,10 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
   for (const std::string& name : root.strings("strategies", 1)) {
     const auto strategy = control::strategy_from_name(name);
     if (!strategy)
-      root.error("strategies", "'" + name + "' is not a strategy (allowed: ankle, ankle+stepping, ankle+stepping-ss, each optionally with /no-stumble)");
+      root.error(
+          "strategies",
+          "'" + name +
+              "' is not a strategy (allowed: ankle, ankle+stepping, ankle+stepping-ss, each optionally with /no-stumble)");
     for (const control::Strategy& s : spec.strategies)
       if (control::strategy_name(s) == name) root.error("strategies", "'" + name + "' is listed twice");
     spec.strategies.push_back(*strategy);
@@ -242,9 +270,11 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
     io::StrictTomlTable gait = root.table("gait", episode::kGaitKeys);
     episode::read_gait(gait, base);
   }
-  if (!root.has("push") && !root.has("swing_disturbance")) root.error("push", "missing: a campaign needs a [push] or a [swing_disturbance] table");
+  if (!root.has("push") && !root.has("swing_disturbance"))
+    root.error("push", "missing: a campaign needs a [push] or a [swing_disturbance] table");
   if (root.has("push")) {
-    io::StrictTomlTable t = root.table("push", {"link", "point", "step", "phase", "offset", "fraction", "direction_deg", "impulse", "duration"});
+    io::StrictTomlTable t = root.table("push", {"link", "point", "step", "phase", "offset", "fraction", "direction_deg",
+                                                "impulse", "duration"});
     base.push = episode::Push{};
     if (t.has("link")) base.push->link = t.string("link");
     if (t.has("point")) base.push->force.point = t.vector<3>("point", -2.0, 2.0, "m");
@@ -254,7 +284,8 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
     if (max_push) require_single_timing(t, spec.parameters);
   }
   if (root.has("swing_disturbance")) {
-    io::StrictTomlTable t = root.table("swing_disturbance", {"point", "step", "offset", "fraction", "direction_deg", "impulse", "duration"});
+    io::StrictTomlTable t = root.table("swing_disturbance",
+                                       {"point", "step", "offset", "fraction", "direction_deg", "impulse", "duration"});
     base.swing_disturbance = episode::SwingDisturbance{};
     if (t.has("point")) {
       base.swing_disturbance->at_sole = false;
@@ -262,7 +293,8 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
     }
     read_perturbation(t, true, command, spec.parameters);
   }
-  if (root.has("termination")) episode::read_termination(root.table("termination", episode::kTerminationKeys), base.termination);
+  if (root.has("termination"))
+    episode::read_termination(root.table("termination", episode::kTerminationKeys), base.termination);
 
   const std::string prefix = base.push ? "push" : "swing";
   if (root.has("table")) {
@@ -275,7 +307,8 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
     for (const TableAxis* axis : {&spec.x, &spec.y}) {
       const auto p = std::find_if(spec.parameters.begin(), spec.parameters.end(),
                                   [&](const Parameter& q) { return q.name == axis->parameter; });
-      if (!p->is_list()) root.error("table", "missing: " + axis->parameter + " is a distribution, so [table] needs its bin edges");
+      if (!p->is_list())
+        root.error("table", "missing: " + axis->parameter + " is a distribution, so [table] needs its bin edges");
     }
   }
 

@@ -18,7 +18,8 @@ constexpr std::size_t kMetricCount = 10;
 template <typename T>
 T parse_number(std::string_view text, const std::string& where, std::string_view column) {
   const std::optional<T> value = io::parse_number<T>(text);
-  if (!value) throw InputError(where + ": column " + std::string(column) + ": '" + std::string(text) + "' is not a number");
+  if (!value)
+    throw InputError(where + ": column " + std::string(column) + ": '" + std::string(text) + "' is not a number");
   return *value;
 }
 
@@ -32,7 +33,8 @@ double finite_or_flag(double value, EpisodeRecord& record, const char* what) {
 
 }  // namespace
 
-EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<double> values, const episode::EpisodeResult& result) {
+EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<double> values,
+                          const episode::EpisodeResult& result) {
   EpisodeRecord r;
   r.index = index;
   r.strategy = strategy;
@@ -53,7 +55,8 @@ EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<d
   return r;
 }
 
-EpisodeRecord error_record(std::size_t index, std::size_t strategy, std::vector<double> values, const std::string& message) {
+EpisodeRecord error_record(std::size_t index, std::size_t strategy, std::vector<double> values,
+                           const std::string& message) {
   EpisodeRecord r;
   r.index = index;
   r.strategy = strategy;
@@ -88,7 +91,8 @@ std::string episodes_csv_row(const CampaignSpec& spec, const EpisodeRecord& r) {
   field(r.fall_time ? io::round_trip_text(*r.fall_time) : std::string());
   field(io::round_trip_text(r.end_time));
   field(std::to_string(r.steps_completed));
-  for (double m : {r.max_dcm_error, r.rms_dcm_error, r.max_step_adjustment, r.max_touchdown_error}) field(io::round_trip_text(m));
+  for (double m : {r.max_dcm_error, r.rms_dcm_error, r.max_step_adjustment, r.max_touchdown_error})
+    field(io::round_trip_text(m));
   field(r.swing_touchdown_error_x ? io::round_trip_text(*r.swing_touchdown_error_x) : std::string());
   row += '\n';
   return row;
@@ -104,7 +108,8 @@ EpisodeRecord parse_episodes_csv_row(const CampaignSpec& spec, std::string_view 
   r.index = parse_number<std::size_t>(f[0], where, "index");
   const auto strategy = std::find_if(spec.strategies.begin(), spec.strategies.end(),
                                      [&](const control::Strategy& s) { return control::strategy_name(s) == f[1]; });
-  if (strategy == spec.strategies.end()) throw InputError(where + ": strategy '" + std::string(f[1]) + "' is not in the campaign");
+  if (strategy == spec.strategies.end())
+    throw InputError(where + ": strategy '" + std::string(f[1]) + "' is not in the campaign");
   r.strategy = static_cast<std::size_t>(strategy - spec.strategies.begin());
   for (std::size_t k = 0; k < n_params; ++k) {
     const Parameter& p = spec.parameters[k];
@@ -113,7 +118,8 @@ EpisodeRecord parse_episodes_csv_row(const CampaignSpec& spec, std::string_view 
       r.values.push_back(parse_number<double>(text, where, p.name));
     } else {
       const auto label = std::find(p.labels.begin(), p.labels.end(), text);
-      if (label == p.labels.end()) throw InputError(where + ": column " + p.name + ": '" + std::string(text) + "' is not a label");
+      if (label == p.labels.end())
+        throw InputError(where + ": column " + p.name + ": '" + std::string(text) + "' is not a label");
       r.values.push_back(static_cast<double>(label - p.labels.begin()));
     }
   }

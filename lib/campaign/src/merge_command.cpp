@@ -44,7 +44,8 @@ void merge_command(const std::vector<fs::path>& inputs, const fs::path& out, boo
     std::size_t missing = 0;
     while (records.count(missing)) ++missing;
     throw InputError("the folders hold " + std::to_string(records.size()) + " of the " + std::to_string(total) +
-                     " episodes (first missing: " + std::to_string(missing) + "); merge every shard, each run to its end");
+                     " episodes (first missing: " + std::to_string(missing) +
+                     "); merge every shard, each run to its end");
   }
   prepare_output_folder(out, spec, first / "campaign.toml",
                         force ? executor::ExistingResults::Replace : executor::ExistingResults::Refuse);

@@ -73,8 +73,8 @@ RecoveryTable recovery_table(const CampaignSpec& spec, const std::vector<Episode
   RecoveryTable table;
   table.x_bins = bins_of(spec, spec.x);
   table.y_bins = bins_of(spec, spec.y);
-  table.cells.assign(spec.strategies.size(),
-                     std::vector<std::vector<RecoveryCell>>(table.x_bins.size(), std::vector<RecoveryCell>(table.y_bins.size())));
+  table.cells.assign(spec.strategies.size(), std::vector<std::vector<RecoveryCell>>(
+                                                 table.x_bins.size(), std::vector<RecoveryCell>(table.y_bins.size())));
   table.totals.assign(spec.strategies.size(), RecoveryCell{});
   const auto bin = [&](const TableAxis& axis, const std::vector<Bin>& bins, const EpisodeRecord& r) {
     if (axis.parameter.empty()) return std::size_t{0};
@@ -83,9 +83,9 @@ RecoveryTable recovery_table(const CampaignSpec& spec, const std::vector<Episode
   };
   for (const EpisodeRecord& r : records) {
     const std::size_t i = bin(spec.x, table.x_bins, r), j = bin(spec.y, table.y_bins, r);
-    for (RecoveryCell* cell : {&table.totals[r.strategy], i < table.x_bins.size() && j < table.y_bins.size()
-                                                              ? &table.cells[r.strategy][i][j]
-                                                              : nullptr}) {
+    for (RecoveryCell* cell :
+         {&table.totals[r.strategy],
+          i < table.x_bins.size() && j < table.y_bins.size() ? &table.cells[r.strategy][i][j] : nullptr}) {
       if (!cell) continue;
       if (r.outcome == episode::Outcome::Error) {
         ++cell->errors;
@@ -101,16 +101,18 @@ RecoveryTable recovery_table(const CampaignSpec& spec, const std::vector<Episode
 std::string recovery_csv(const CampaignSpec& spec, const RecoveryTable& table) {
   const std::string x = spec.x.parameter.empty() ? "x" : spec.x.parameter;
   const std::string y = spec.y.parameter.empty() ? "y" : spec.y.parameter;
-  std::string csv = "strategy," + x + "_low," + x + "_high," + y + "_low," + y + "_high,n,recovered,fell,error,rate,ci_low,ci_high\n";
+  std::string csv =
+      "strategy," + x + "_low," + x + "_high," + y + "_low," + y + "_high,n,recovered,fell,error,rate,ci_low,ci_high\n";
   const auto edge = [](double v) { return std::isinf(v) ? std::string() : io::round_trip_text(v); };
   for (std::size_t s = 0; s < spec.strategies.size(); ++s) {
     for (std::size_t i = 0; i < table.x_bins.size(); ++i) {
       for (std::size_t j = 0; j < table.y_bins.size(); ++j) {
         const RecoveryCell& c = table.cells[s][i][j];
         const auto [lo, hi] = wilson_interval(c.recovered, c.n);
-        csv += control::strategy_name(spec.strategies[s]) + "," + edge(table.x_bins[i].low) + "," + edge(table.x_bins[i].high) +
-               "," + edge(table.y_bins[j].low) + "," + edge(table.y_bins[j].high) + "," + std::to_string(c.n) + "," +
-               std::to_string(c.recovered) + "," + std::to_string(c.n - c.recovered) + "," + std::to_string(c.errors) + "," +
+        csv += control::strategy_name(spec.strategies[s]) + "," + edge(table.x_bins[i].low) + "," +
+               edge(table.x_bins[i].high) + "," + edge(table.y_bins[j].low) + "," + edge(table.y_bins[j].high) + "," +
+               std::to_string(c.n) + "," + std::to_string(c.recovered) + "," + std::to_string(c.n - c.recovered) + "," +
+               std::to_string(c.errors) + "," +
                (c.n ? fixed(c.rate(), 4) + "," + fixed(lo, 4) + "," + fixed(hi, 4) : std::string(",,")) + "\n";
       }
     }
@@ -126,8 +128,9 @@ std::string recovery_markdown(const CampaignSpec& spec, const RecoveryTable& tab
     const RecoveryCell& t = table.totals[s];
     const auto [tlo, thi] = wilson_interval(t.recovered, t.n);
     md += "### " + control::strategy_name(spec.strategies[s]) + ": recovered " + std::to_string(t.recovered) + " of " +
-          std::to_string(t.n) + " (" + fixed(100.0 * t.rate(), 1) + " %, 95 % interval " + fixed(100.0 * tlo, 1) + " to " +
-          fixed(100.0 * thi, 1) + " %)" + (t.errors ? ", " + std::to_string(t.errors) + " errors" : std::string()) + "\n\n";
+          std::to_string(t.n) + " (" + fixed(100.0 * t.rate(), 1) + " %, 95 % interval " + fixed(100.0 * tlo, 1) +
+          " to " + fixed(100.0 * thi, 1) + " %)" +
+          (t.errors ? ", " + std::to_string(t.errors) + " errors" : std::string()) + "\n\n";
     md += "| " + y + " \\ " + x + " |";
     for (std::size_t i = 0; i < table.x_bins.size(); ++i) {
       md += ' ';

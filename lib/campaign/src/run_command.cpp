@@ -10,9 +10,9 @@
 #include "dcmstress/campaign/campaign_runner.hpp"
 #include "dcmstress/campaign/campaign_toml.hpp"
 #include "dcmstress/campaign/episode_journal.hpp"
-#include "dcmstress/exit_status.hpp"
 #include "dcmstress/executor/manifest.hpp"
 #include "dcmstress/executor/signal_watcher.hpp"
+#include "dcmstress/exit_status.hpp"
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/robot/robot_assets.hpp"
 
@@ -107,7 +107,8 @@ void run_campaign_command(const RunRequest& request, std::ostream& report) {
       run.load();
       executor::PendingTasks pending = run.open_output(1);
       executor::TaskQueue queue(std::move(pending.todo));
-      executor::run_row_pool(queue, [&run](std::size_t index) { return run.run_task(index); }, run.sink(), pool);
+      executor::run_row_pool(
+          queue, [&run](std::size_t index) { return run.run_task(index); }, run.sink(), pool);
       holds_output = true;
     }
     interrupted = signals.stop().load();

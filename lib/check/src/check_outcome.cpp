@@ -9,7 +9,8 @@ std::string junit_xml(const std::vector<CheckOutcome>& outcomes, const std::stri
   std::size_t failures = 0;
   for (const CheckOutcome& o : outcomes) failures += !o.passed;
   std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n<testsuite name=\"" + xml_escape(suite) +
-                    "\" tests=\"" + std::to_string(outcomes.size()) + "\" failures=\"" + std::to_string(failures) + "\">\n";
+                    "\" tests=\"" + std::to_string(outcomes.size()) + "\" failures=\"" + std::to_string(failures) +
+                    "\">\n";
   for (const CheckOutcome& o : outcomes) {
     xml += "  <testcase classname=\"" + xml_escape(o.kind) + "\" name=\"" + xml_escape(o.name) + "\"";
     xml += o.passed ? "><system-out>" + xml_escape(o.message) + "</system-out></testcase>\n"

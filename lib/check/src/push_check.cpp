@@ -85,8 +85,8 @@ std::vector<CheckOutcome> check_max_pushes(const std::vector<PushRow>& results, 
     } else {
       const double r = it->second->max_recovered;
       o.passed = !(r < b.max_recovered - allowed);
-      std::snprintf(text, sizeof text, "max recovered %g N s, baseline %g N s, allowed drop %g N s", r,
-                    b.max_recovered, allowed);
+      std::snprintf(text, sizeof text, "max recovered %g N s, baseline %g N s, allowed drop %g N s", r, b.max_recovered,
+                    allowed);
     }
     o.message = text;
     outcomes.push_back(o);

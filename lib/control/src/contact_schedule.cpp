@@ -8,8 +8,7 @@ namespace dcmstress::control {
 
 const ContactState& ContactSchedule::update(const dcm::Phase& phase, const dcm::FootstepPlan& plan,
                                             const std::array<double, 2>& normal_force) {
-  const bool new_phase =
-      !have_last_ || last_phase_.step != phase.step || last_phase_.support != phase.support;
+  const bool new_phase = !have_last_ || last_phase_.step != phase.step || last_phase_.support != phase.support;
   last_phase_ = phase;
   have_last_ = true;
   state_ = ContactState{};

@@ -32,8 +32,8 @@ dcm::Side first_swing_side(const GaitSpec& spec) noexcept {
   return dcm::Side::Left;
 }
 
-dcm::FootstepPlan plan_gait(const GaitSpec& spec, const dcm::Footstep& left_foot,
-                            const dcm::Footstep& right_foot, std::size_t spare_capacity) {
+dcm::FootstepPlan plan_gait(const GaitSpec& spec, const dcm::Footstep& left_foot, const dcm::Footstep& right_foot,
+                            std::size_t spare_capacity) {
   if (spec.steps < 1 || !(spec.step_width > 0.0))
     throw std::invalid_argument("plan_gait: steps must be >= 1 and step_width > 0");
   const std::size_t landings = static_cast<std::size_t>(spec.steps) + 1;

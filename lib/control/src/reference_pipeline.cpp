@@ -11,9 +11,7 @@ dcm::FootstepPlan copy_of(const dcm::FootstepPlan& plan) {
   return copy;
 }
 
-bool same_phase(const dcm::Phase& a, const dcm::Phase& b) {
-  return a.step == b.step && a.support == b.support;
-}
+bool same_phase(const dcm::Phase& a, const dcm::Phase& b) { return a.step == b.step && a.support == b.support; }
 
 }  // namespace
 
@@ -41,8 +39,7 @@ void ReferencePipeline::on_phase_change(const dcm::Phase& phase, const PipelineI
   if (phase.support == dcm::Support::Single) {
     // Lift-off: the foot of footstep i-1 swings to footstep i+1.
     const dcm::Footstep& from = plan_[phase.step - 1];
-    swing_.start(in.p_W_sole[side_index(from.side)], from.yaw, plan_[phase.step + 1].p_W,
-                 timing_.t_ss);
+    swing_.start(in.p_W_sole[side_index(from.side)], from.yaw, plan_[phase.step + 1].p_W, timing_.t_ss);
     return;
   }
   if (last_phase_ && last_phase_->support == dcm::Support::Single) {

@@ -1,8 +1,8 @@
 #include "dcmstress/control/swing_trajectory.hpp"
 
-#include "dcmstress/control/angles.hpp"
-
 #include <algorithm>
+
+#include "dcmstress/control/angles.hpp"
 
 namespace dcmstress::control {
 namespace {
@@ -13,8 +13,7 @@ struct Blend {
 };
 Blend min_jerk(double s) {
   const double s2 = s * s, s3 = s2 * s;
-  return {s3 * (10.0 - 15.0 * s + 6.0 * s2), 30.0 * s2 * (1.0 - s) * (1.0 - s),
-          60.0 * s * (1.0 - s) * (1.0 - 2.0 * s)};
+  return {s3 * (10.0 - 15.0 * s + 6.0 * s2), 30.0 * s2 * (1.0 - s) * (1.0 - s), 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s)};
 }
 
 /// 64 s^3 (1 - s)^3 (peak 1 at s = 1/2) and its first two derivatives in s.
@@ -26,8 +25,8 @@ Blend bump(double s) {
 
 }  // namespace
 
-void SwingTrajectory::start(const Eigen::Vector3d& p_W_liftoff, double yaw_liftoff,
-                            const Eigen::Vector3d& p_W_target, double duration) {
+void SwingTrajectory::start(const Eigen::Vector3d& p_W_liftoff, double yaw_liftoff, const Eigen::Vector3d& p_W_target,
+                            double duration) {
   duration_ = duration;
   segment_start_ = 0.0;
   target_xy_ = p_W_target.head<2>();
@@ -39,8 +38,7 @@ void SwingTrajectory::start(const Eigen::Vector3d& p_W_liftoff, double yaw_lifto
   yaw_liftoff_ = yaw_liftoff;
 }
 
-SwingReference SwingTrajectory::update(double t, const Eigen::Vector3d& p_W_target,
-                                       double yaw_target) {
+SwingReference SwingTrajectory::update(double t, const Eigen::Vector3d& p_W_target, double yaw_target) {
   const double late = std::max(0.0, t - duration_);
   t = std::clamp(t, 0.0, duration_);
   const double remaining = duration_ - t;

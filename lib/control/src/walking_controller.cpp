@@ -1,10 +1,9 @@
 #include "dcmstress/control/walking_controller.hpp"
 
-#include "dcmstress/control/angles.hpp"
-
 #include <algorithm>
 #include <cmath>
 
+#include "dcmstress/control/angles.hpp"
 #include "dcmstress/dcm/tracking.hpp"
 #include "dcmstress/model/center_of_mass.hpp"
 #include "dcmstress/model/dynamics.hpp"

@@ -1,13 +1,12 @@
 #include "dcmstress/control/whole_body_controller.hpp"
 
-#include "dcmstress/control/angles.hpp"
-
 #include <algorithm>
 #include <stdexcept>
-
-#include <Eigen/Cholesky>
 #include <string>
 
+#include <Eigen/Cholesky>
+
+#include "dcmstress/control/angles.hpp"
 #include "dcmstress/model/center_of_mass.hpp"
 #include "dcmstress/model/kinematics.hpp"
 

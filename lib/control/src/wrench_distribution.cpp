@@ -5,7 +5,6 @@
 
 #include <Eigen/Geometry>
 
-
 namespace dcmstress::control {
 namespace {
 
@@ -76,9 +75,8 @@ std::array<double, 2> shares(const std::array<SupportFoot, 2>& feet, const Eigen
 
 }  // namespace
 
-WrenchDistribution distribute_wrench(const WrenchDistributionConfig& config,
-                                     const Eigen::Vector3d& F_W, const Eigen::Vector3d& M_W_com,
-                                     const Eigen::Vector3d& p_W_com,
+WrenchDistribution distribute_wrench(const WrenchDistributionConfig& config, const Eigen::Vector3d& F_W,
+                                     const Eigen::Vector3d& M_W_com, const Eigen::Vector3d& p_W_com,
                                      const std::array<SupportFoot, 2>& feet) {
   WrenchDistribution out;
   const bool active[2] = {feet[0].share_limit > 0.0, feet[1].share_limit > 0.0};
@@ -90,9 +88,8 @@ WrenchDistribution distribute_wrench(const WrenchDistributionConfig& config,
   VertexSet support;
   if (active[0]) support.add(poly0);
   if (active[1]) support.add(poly1);
-  const double h = active[0] && active[1]
-                       ? 0.5 * (feet[0].p_W_sole.z() + feet[1].p_W_sole.z())
-                       : (active[0] ? feet[0].p_W_sole.z() : feet[1].p_W_sole.z());
+  const double h = active[0] && active[1] ? 0.5 * (feet[0].p_W_sole.z() + feet[1].p_W_sole.z())
+                                          : (active[0] ? feet[0].p_W_sole.z() : feet[1].p_W_sole.z());
 
   Eigen::Vector3d F = F_W;
   const Eigen::Vector2d x = p_W_com.head<2>();
@@ -118,8 +115,7 @@ WrenchDistribution distribute_wrench(const WrenchDistributionConfig& config,
 
   const Eigen::Vector2d d = c - x;
   const double tau_z_max = config.friction * F.z() * config.torsion_radius;
-  const double tau_z =
-      std::clamp(M_W_com.z() - (d.x() * F.y() - d.y() * F.x()), -tau_z_max, tau_z_max);
+  const double tau_z = std::clamp(M_W_com.z() - (d.x() * F.y() - d.y() * F.x()), -tau_z_max, tau_z_max);
 
   std::array<double, 2> w{active[0] ? 1.0 : 0.0, active[1] ? 1.0 : 0.0};
   if (active[0] && active[1]) w = shares(feet, c);
@@ -133,8 +129,7 @@ WrenchDistribution distribute_wrench(const WrenchDistributionConfig& config,
     const dcm::ConvexPolygon& poly = i == 0 ? poly0 : poly1;
     fw.cop_W = poly.closest_point(feet[i].p_W_sole.head<2>() + offset);
     fw.f_W = w[i] * F;
-    const Eigen::Vector3d r(fw.cop_W.x() - feet[i].p_W_sole.x(), fw.cop_W.y() - feet[i].p_W_sole.y(),
-                            0.0);
+    const Eigen::Vector3d r(fw.cop_W.x() - feet[i].p_W_sole.x(), fw.cop_W.y() - feet[i].p_W_sole.y(), 0.0);
     fw.tau_W_sole = r.cross(fw.f_W) + Eigen::Vector3d(0.0, 0.0, w[i] * tau_z);
   }
   out.f_W_total = F;

@@ -32,8 +32,7 @@ FootstepPlan& FootstepPlan::operator=(const FootstepPlan& other) {
 
 void FootstepPlan::push_back(const Footstep& footstep) {
   if (steps_.size() == capacity_) {
-    throw std::length_error("FootstepPlan::push_back: the plan is full (capacity " +
-                            std::to_string(capacity_) + ")");
+    throw std::length_error("FootstepPlan::push_back: the plan is full (capacity " + std::to_string(capacity_) + ")");
   }
   steps_.push_back(footstep);
 }

@@ -34,8 +34,7 @@ std::optional<std::size_t> adjustable_footstep(std::size_t n_footsteps, const Ph
   return k;
 }
 
-double vrp_footstep_sensitivity(const PhaseCoefficients& c, std::size_t n, const Phase& phase,
-                                std::size_t k) noexcept {
+double vrp_footstep_sensitivity(const PhaseCoefficients& c, std::size_t n, const Phase& phase, std::size_t k) noexcept {
   assert(n >= 3 && phase.step + 2 <= n && k < n);
   const std::size_t i = phase.step;
   if (phase.support == Support::Single || phase.t < 0.0) {
@@ -50,8 +49,7 @@ double vrp_footstep_sensitivity(const PhaseCoefficients& c, std::size_t n, const
 
 /// Seed paper eqs. (23) and (25), through the recursion of eqs. (5) and (9)
 /// applied to a unit displacement of footstep k.
-double dcm_footstep_sensitivity(const PhaseCoefficients& c, std::size_t n, const Phase& phase,
-                                std::size_t k) noexcept {
+double dcm_footstep_sensitivity(const PhaseCoefficients& c, std::size_t n, const Phase& phase, std::size_t k) noexcept {
   assert(n >= 3 && phase.step + 2 <= n && k < n);
   const std::size_t i = phase.step;
   const double a0 = c.alpha_ds0();

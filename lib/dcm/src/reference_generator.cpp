@@ -13,8 +13,7 @@ namespace {
 
 std::size_t checked_capacity(std::size_t max_footsteps) {
   if (max_footsteps < 3) {
-    throw std::invalid_argument("ReferenceGenerator: max_footsteps must be >= 3, got " +
-                                std::to_string(max_footsteps));
+    throw std::invalid_argument("ReferenceGenerator: max_footsteps must be >= 3, got " + std::to_string(max_footsteps));
   }
   return max_footsteps;
 }

@@ -32,13 +32,9 @@ PhaseCoefficients::PhaseCoefficients(const Timing& timing) : timing_(timing) {
   gs0_ = gamma_ss(0.0);
 }
 
-double PhaseCoefficients::gamma_ss(double t) const noexcept {
-  return std::exp((t - timing_.t_ss) / b_);
-}
+double PhaseCoefficients::gamma_ss(double t) const noexcept { return std::exp((t - timing_.t_ss) / b_); }
 
-double PhaseCoefficients::gamma_ds(double t) const noexcept {
-  return std::exp((t - timing_.t_ds) / b_);
-}
+double PhaseCoefficients::gamma_ds(double t) const noexcept { return std::exp((t - timing_.t_ds) / b_); }
 
 double PhaseCoefficients::alpha_ds(double t) const noexcept { return double_support(t).alpha; }
 

@@ -27,14 +27,20 @@ nlohmann::json summary_json(const EpisodeSpec& spec, const EpisodeResult& r) {
   j["touchdowns"] = nlohmann::json::array();
   for (const TouchdownRecord& td : r.touchdowns) {
     j["touchdown_errors"].push_back(td.error());
-    j["touchdowns"].push_back(
-        {{"footstep", td.footstep}, {"t", td.t}, {"target", vec(td.p_W_target)}, {"landed", vec(td.p_W_landed)},
-         {"yaw_target", td.yaw_target}, {"yaw_landed", td.yaw_landed}});
+    j["touchdowns"].push_back({{"footstep", td.footstep},
+                               {"t", td.t},
+                               {"target", vec(td.p_W_target)},
+                               {"landed", vec(td.p_W_landed)},
+                               {"yaw_target", td.yaw_target},
+                               {"yaw_landed", td.yaw_landed}});
   }
   j["strategy"] = control::strategy_name(spec.strategy);
-  j["gait"] = {{"steps", spec.gait.steps},       {"step_length", spec.gait.step_length},
-               {"step_lateral", spec.gait.step_lateral}, {"step_width", spec.step_width ? nlohmann::json(*spec.step_width) : nlohmann::json("robot stance")},
-               {"turn_rad", spec.gait.turn},      {"t_ss", spec.t_ss},
+  j["gait"] = {{"steps", spec.gait.steps},
+               {"step_length", spec.gait.step_length},
+               {"step_lateral", spec.gait.step_lateral},
+               {"step_width", spec.step_width ? nlohmann::json(*spec.step_width) : nlohmann::json("robot stance")},
+               {"turn_rad", spec.gait.turn},
+               {"t_ss", spec.t_ss},
                {"t_ds", spec.t_ds}};
   return j;
 }
@@ -45,8 +51,8 @@ void write_episode_outputs(const std::filesystem::path& out, const EpisodeSpec& 
   io::write_file_atomically(out / "timeseries.csv", recorder.csv());
   io::write_file_atomically(out / "summary.json", summary_json(spec, result).dump(2) + "\n");
   io::write_file_atomically(out / "dcm.svg",
-                        recorder.figure_svg("DCM, " + control::strategy_name(spec.strategy) + ": " +
-                                            std::string(to_string(result.outcome)) + " (" + result.reason + ")"));
+                            recorder.figure_svg("DCM, " + control::strategy_name(spec.strategy) + ": " +
+                                                std::string(to_string(result.outcome)) + " (" + result.reason + ")"));
 }
 
 }  // namespace dcmstress::episode

@@ -26,9 +26,9 @@ std::string EpisodeRecorder::csv() const {
   for (const Row& r : rows_) {
     const control::TickLog& l = r.log;
     o << r.t << ',' << l.t << ',' << (l.phase.support == dcm::Support::Single ? "SS" : "DS") << ',' << l.phase.step;
-    for (const Eigen::Vector3d* v : {&l.p_W_com, &l.xi_W, &l.xi_W_plan, &l.xi_W_ref, &l.v_W_ref, &l.v_W_cmd,
-                                     &l.p_W_sole[0], &l.p_W_sole[1], &r.f_W_measured[0], &r.f_W_measured[1],
-                                     &l.f_W_foot[0], &l.f_W_foot[1]})
+    for (const Eigen::Vector3d* v :
+         {&l.p_W_com, &l.xi_W, &l.xi_W_plan, &l.xi_W_ref, &l.v_W_ref, &l.v_W_cmd, &l.p_W_sole[0], &l.p_W_sole[1],
+          &r.f_W_measured[0], &r.f_W_measured[1], &l.f_W_foot[0], &l.f_W_foot[1]})
       put(o, *v);
     o << ',' << l.dp.x() << ',' << l.dp.y() << ',' << int(l.cmp_saturated) << ',' << int(r.push) << ','
       << int(r.disturbance) << '\n';
@@ -56,7 +56,7 @@ std::string EpisodeRecorder::figure_svg(const std::string& title) const {
     f.panels.push_back(std::move(p));
   }
   for (std::size_t i = 1; i < rows_.size(); ++i) {
-    const auto& a = rows_[i - 1].log.phase, &b = rows_[i].log.phase;
+    const auto &a = rows_[i - 1].log.phase, &b = rows_[i].log.phase;
     if (a.support != b.support || a.step != b.step) f.markers.push_back(rows_[i].t);
   }
   f.marker_label = "phase changes";

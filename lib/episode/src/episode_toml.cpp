@@ -1,7 +1,7 @@
 #include "dcmstress/episode/episode_toml.hpp"
 
-#include "dcmstress/input_error.hpp"
 #include "dcmstress/episode/episode_tables.hpp"
+#include "dcmstress/input_error.hpp"
 #include "dcmstress/io/strict_toml_table.hpp"
 #include "dcmstress/io/text_file.hpp"
 
@@ -15,9 +15,9 @@ namespace {
 Perturbation read_perturbation(StrictTomlTable& t, bool single_support_only) {
   Perturbation p;
   p.at.step = static_cast<std::size_t>(t.number("step", 0, 10000, "(step index)"));
-  p.at.support = single_support_only ? dcm::Support::Single
-                                     : (t.has("phase") ? parse_support(t.string("phase"), t.where("phase"))
-                                                       : dcm::Support::Single);
+  p.at.support = single_support_only
+                     ? dcm::Support::Single
+                     : (t.has("phase") ? parse_support(t.string("phase"), t.where("phase")) : dcm::Support::Single);
   if (t.has("offset")) p.at.offset = t.number("offset", 0.0, 10.0, "s");
   p.direction_deg = t.number("direction_deg", -360.0, 720.0, "deg");
   if (t.has("duration")) p.duration = t.number("duration", 0.0, 5.0, "s", true);
@@ -46,7 +46,8 @@ EpisodeSpec parse_episode_spec(const std::string& toml_text, const std::filesyst
   if (root.has("strategy")) {
     const std::string name = root.string("strategy");
     const auto stepping = control::stepping_from_name(name);
-    if (!stepping) root.error("strategy", "'" + name + "' is not a strategy (allowed: ankle, ankle+stepping, ankle+stepping-ss)");
+    if (!stepping)
+      root.error("strategy", "'" + name + "' is not a strategy (allowed: ankle, ankle+stepping, ankle+stepping-ss)");
     spec.strategy.stepping = *stepping;
   }
   if (root.has("stumble_recovery")) spec.strategy.stumble_recovery = root.boolean("stumble_recovery");
@@ -63,8 +64,8 @@ EpisodeSpec parse_episode_spec(const std::string& toml_text, const std::filesyst
     spec.push = push;
   }
   if (root.has("swing_disturbance")) {
-    StrictTomlTable t = root.table("swing_disturbance", {"step", "offset", "direction_deg", "impulse", "force",
-                                                         "duration", "point"});
+    StrictTomlTable t =
+        root.table("swing_disturbance", {"step", "offset", "direction_deg", "impulse", "force", "duration", "point"});
     SwingDisturbance d;
     d.at_sole = !t.has("point");
     d.force = read_perturbation(t, true);

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
-#include <system_error>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 #include "dcmstress/input_error.hpp"
@@ -44,7 +44,8 @@ std::vector<std::string_view> split_cells(std::string_view line) {
 
 std::string lower(std::string_view s) {
   std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return out;
 }
 
@@ -122,7 +123,8 @@ dcm::FootstepPlan parse_footstep_csv(std::istream& in, const std::string& source
     f.p_W = Eigen::Vector3d(x, y, 0.0);
     f.yaw = yaw_deg * std::numbers::pi / 180.0;
     if (!steps.empty() && steps.back().side == f.side) {
-      at.fail(std::string("side ") + side_name(f.side) + " repeats the side of the previous footstep; sides must alternate");
+      at.fail(std::string("side ") + side_name(f.side) +
+              " repeats the side of the previous footstep; sides must alternate");
     }
     steps.push_back(f);
   }

@@ -78,8 +78,7 @@ EpisodeResult run_episode(const robot::RobotAssets& robot, const EpisodeSpec& sp
     last_perturbation_end = std::max(last_perturbation_end, t1);
   }
 
-  control::ControllerConfig config =
-      robot::controller_config(robot.config, spec.t_ss, spec.t_ds, spec.strategy);
+  control::ControllerConfig config = robot::controller_config(robot.config, spec.t_ss, spec.t_ds, spec.strategy);
   config.swing.apex_height = spec.swing_apex;
   control::WalkingController controller(robot.model, config, plan, robot.q_nominal);
 
@@ -94,8 +93,8 @@ EpisodeResult run_episode(const robot::RobotAssets& robot, const EpisodeSpec& sp
     for (;;) {
       const sim::RobotState state = sim.sense();
       const double t = state.t;
-      const Eigen::VectorXd& tau = controller.tick(t - spec.stand_time, state.q, state.v,
-                                                   {state.feet[0].f_W.z(), state.feet[1].f_W.z()});
+      const Eigen::VectorXd& tau =
+          controller.tick(t - spec.stand_time, state.q, state.v, {state.feet[0].f_W.z(), state.feet[1].f_W.z()});
       const control::TickLog& log = controller.log();
       if (!tau.allFinite() || !state.q.allFinite() || !state.v.allFinite()) {
         result.outcome = Outcome::Error;

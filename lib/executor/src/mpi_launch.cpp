@@ -1,8 +1,7 @@
-#include "dcmstress/executor/mpi_run.hpp"
-
 #include <cstdlib>
 #include <string_view>
 
+#include "dcmstress/executor/mpi_run.hpp"
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/io/csv_fields.hpp"
 

@@ -12,14 +12,15 @@ namespace fs = std::filesystem;
 bool ResultFiles::contains(const fs::path& file) const {
   const std::string name = file.filename().string();
   if (std::find(names.begin(), names.end(), name) != names.end()) return true;
-  return file.extension() == ".svg" &&
-         std::any_of(svg_prefixes.begin(), svg_prefixes.end(), [&](const std::string& p) { return name.starts_with(p); });
+  return file.extension() == ".svg" && std::any_of(svg_prefixes.begin(), svg_prefixes.end(),
+                                                   [&](const std::string& p) { return name.starts_with(p); });
 }
 
 void prepare_output_folder(const fs::path& out, const std::string& identity, const fs::path& input_file,
                            ExistingResults mode, const ResultFiles& files) {
   const std::string input = io::read_text_file(input_file);
-  if (fs::exists(out) && !fs::is_directory(out)) throw InputError("--out " + out.string() + ": exists and is not a folder");
+  if (fs::exists(out) && !fs::is_directory(out))
+    throw InputError("--out " + out.string() + ": exists and is not a folder");
   if (fs::exists(out) && !fs::is_empty(out)) {
     const fs::path identity_file = out / "campaign.json";
     const bool ours = fs::exists(identity_file);

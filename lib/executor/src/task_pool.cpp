@@ -43,7 +43,8 @@ void run_task_pool(TaskSource& source, const Task& task, const PoolOptions& opti
 }
 
 void run_row_pool(TaskSource& source, const RowTask& task, RowSink& sink, const PoolOptions& options) {
-  run_task_pool(source, [&](std::size_t index) { sink.finished(task(index)); }, options);
+  run_task_pool(
+      source, [&](std::size_t index) { sink.finished(task(index)); }, options);
 }
 
 }  // namespace dcmstress::executor

@@ -16,7 +16,8 @@ std::vector<std::string_view> split_fields(std::string_view line) {
 }
 
 std::string clean_field(std::string text) {
-  std::replace_if(text.begin(), text.end(), [](char c) { return c == ',' || c == '"' || c == '\n' || c == '\r'; }, ' ');
+  std::replace_if(
+      text.begin(), text.end(), [](char c) { return c == ',' || c == '"' || c == '\n' || c == '\r'; }, ' ');
   return text;
 }
 

@@ -58,16 +58,16 @@ toml::table parse_toml(const std::string& text, const std::filesystem::path& fil
   }
 }
 
-StrictTomlTable::StrictTomlTable(const toml::table& table, std::filesystem::path file, std::string prefix,
-                                 Keys allowed)
+StrictTomlTable::StrictTomlTable(const toml::table& table, std::filesystem::path file, std::string prefix, Keys allowed)
     : table_(table), file_(std::move(file)), prefix_(std::move(prefix)), allowed_(allowed.begin(), allowed.end()) {
   for (const auto& [key, node] : table_) {
     if (std::find(allowed_.begin(), allowed_.end(), key.str()) != allowed_.end()) {
       continue;
     }
-    const auto nearest = std::min_element(allowed_.begin(), allowed_.end(), [&](const std::string& a, const std::string& b) {
-      return edit_distance(key.str(), a) < edit_distance(key.str(), b);
-    });
+    const auto nearest =
+        std::min_element(allowed_.begin(), allowed_.end(), [&](const std::string& a, const std::string& b) {
+          return edit_distance(key.str(), a) < edit_distance(key.str(), b);
+        });
     std::string list;
     for (const auto& k : allowed_) {
       list += (list.empty() ? "" : ", ") + k;
@@ -86,8 +86,8 @@ std::string StrictTomlTable::where(std::string_view key) const {
 
 void StrictTomlTable::fail(std::string_view key, const toml::node* node, const std::string& what) const {
   std::ostringstream out;
-  out << file_.string() << ":" << (node ? node->source().begin.line : table_.source().begin.line) << ": "
-      << prefix_ << key << ": " << what;
+  out << file_.string() << ":" << (node ? node->source().begin.line : table_.source().begin.line) << ": " << prefix_
+      << key << ": " << what;
   throw InputError(out.str());
 }
 
@@ -95,7 +95,9 @@ const toml::node& StrictTomlTable::required(std::string_view key) const {
   assert(std::find(allowed_.begin(), allowed_.end(), key) != allowed_.end());
   const toml::node* node = table_.get(key);
   if (!node) {
-    fail(key, nullptr, "missing key (required in [" + (prefix_.empty() ? std::string("top level") : prefix_.substr(0, prefix_.size() - 1)) + "])");
+    fail(key, nullptr,
+         "missing key (required in [" +
+             (prefix_.empty() ? std::string("top level") : prefix_.substr(0, prefix_.size() - 1)) + "])");
   }
   return *node;
 }
@@ -149,8 +151,8 @@ Eigen::Matrix<double, N, 1> StrictTomlTable::vector(std::string_view key, double
   const toml::node& node = required(key);
   const toml::array* array = node.as_array();
   if (!array || array->size() != static_cast<std::size_t>(N)) {
-    fail(key, &node, "expected an array of " + std::to_string(N) + " numbers in " +
-                         range_text(lower, upper, unit, open_lower));
+    fail(key, &node,
+         "expected an array of " + std::to_string(N) + " numbers in " + range_text(lower, upper, unit, open_lower));
   }
   Eigen::Matrix<double, N, 1> out;
   for (int i = 0; i < N; ++i) {
@@ -159,16 +161,19 @@ Eigen::Matrix<double, N, 1> StrictTomlTable::vector(std::string_view key, double
   return out;
 }
 
-template Eigen::Matrix<double, 2, 1> StrictTomlTable::vector<2>(std::string_view, double, double, std::string_view, bool);
-template Eigen::Matrix<double, 3, 1> StrictTomlTable::vector<3>(std::string_view, double, double, std::string_view, bool);
+template Eigen::Matrix<double, 2, 1> StrictTomlTable::vector<2>(std::string_view, double, double, std::string_view,
+                                                                bool);
+template Eigen::Matrix<double, 3, 1> StrictTomlTable::vector<3>(std::string_view, double, double, std::string_view,
+                                                                bool);
 
 std::vector<double> StrictTomlTable::numbers(std::string_view key, std::size_t min_size, double lower, double upper,
                                              std::string_view unit, bool open_lower) {
   const toml::node& node = required(key);
   const toml::array* array = node.as_array();
   if (!array || array->size() < min_size) {
-    fail(key, &node, "expected an array of at least " + std::to_string(min_size) + " numbers in " +
-                         range_text(lower, upper, unit, open_lower));
+    fail(key, &node,
+         "expected an array of at least " + std::to_string(min_size) + " numbers in " +
+             range_text(lower, upper, unit, open_lower));
   }
   std::vector<double> out;
   for (const toml::node& element : *array) {
@@ -213,11 +218,12 @@ std::vector<Eigen::Vector2d> StrictTomlTable::points(std::string_view key, std::
 }
 
 std::vector<std::pair<std::string, double>> StrictTomlTable::named_numbers(std::string_view key, double lower,
-                                                                          double upper, std::string_view unit) {
+                                                                           double upper, std::string_view unit) {
   const toml::node& node = required(key);
   const toml::table* table = node.as_table();
   if (!table) {
-    fail(key, &node, "expected a table of numbers in " + range_text(lower, upper, unit, false) + ", got " + type_name(node));
+    fail(key, &node,
+         "expected a table of numbers in " + range_text(lower, upper, unit, false) + ", got " + type_name(node));
   }
   std::vector<std::pair<std::string, double>> out;
   for (const auto& [name, value] : *table) {

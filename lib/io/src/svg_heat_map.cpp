@@ -1,9 +1,10 @@
+#include "dcmstress/io/svg_heat_map.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "dcmstress/io/svg_heat_map.hpp"
 #include "dcmstress/io/xml_escape.hpp"
 
 namespace dcmstress::io {
@@ -39,19 +40,20 @@ std::string render_heatmap_svg(const HeatMap& m) {
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-    << "<text x=\"" << width / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">" << xml_escape(m.title) << "</text>\n";
+    << "<text x=\"" << width / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">" << xml_escape(m.title)
+    << "</text>\n";
   for (std::size_t i = 0; i < columns; ++i) {
     for (std::size_t j = 0; j < rows; ++j) {
       const double v = m.values.at(i).at(j);
       const double x = kLeft + i * kCellW, y = kTop + (rows - 1 - j) * kCellH;
       const std::string fill = std::isnan(v) ? "#dddddd" : colour((v - m.min) / (m.max - m.min), m.diverging);
-      o << "<rect x=\"" << x << "\" y=\"" << y << "\" width=\"" << kCellW << "\" height=\"" << kCellH << "\" fill=\"" << fill
-        << "\" stroke=\"white\"/>\n";
+      o << "<rect x=\"" << x << "\" y=\"" << y << "\" width=\"" << kCellW << "\" height=\"" << kCellH << "\" fill=\""
+        << fill << "\" stroke=\"white\"/>\n";
       if (!std::isnan(v)) {
         char text[32];
         std::snprintf(text, sizeof text, m.diverging ? "%+.2f" : "%.2f", v);
-        o << "<text x=\"" << x + kCellW / 2 << "\" y=\"" << y + kCellH / 2 + 4 << "\" text-anchor=\"middle\">"
-          << text << "</text>\n";
+        o << "<text x=\"" << x + kCellW / 2 << "\" y=\"" << y + kCellH / 2 + 4 << "\" text-anchor=\"middle\">" << text
+          << "</text>\n";
       }
     }
   }

@@ -1,10 +1,11 @@
 #include "dcmstress/io/svg_line_plot.hpp"
-#include "dcmstress/io/xml_escape.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
+
+#include "dcmstress/io/xml_escape.hpp"
 
 namespace dcmstress::io {
 namespace {

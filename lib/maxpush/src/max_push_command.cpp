@@ -3,9 +3,9 @@
 #include <cstdio>
 
 #include "dcmstress/campaign/campaign_output.hpp"
-#include "dcmstress/exit_status.hpp"
 #include "dcmstress/executor/manifest.hpp"
 #include "dcmstress/executor/signal_watcher.hpp"
+#include "dcmstress/exit_status.hpp"
 #include "dcmstress/maxpush/max_push_journal.hpp"
 #include "dcmstress/maxpush/max_push_output.hpp"
 #include "dcmstress/maxpush/max_push_progress.hpp"

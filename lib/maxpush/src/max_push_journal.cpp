@@ -11,8 +11,10 @@ namespace {
 TrialRecord parse_row(std::string_view line, std::size_t searches, const std::string& where) {
   const std::size_t a = line.find(','), b = line.find(',', a + 1), c = line.find(',', b + 1);
   const auto search = io::parse_number<std::size_t>(line.substr(0, a));
-  const auto impulse = c == std::string_view::npos ? std::nullopt : io::parse_number<double>(line.substr(a + 1, b - a - 1));
-  if (!search || *search >= searches || !impulse) throw InputError(where + ": not a row of this max-push search's journal");
+  const auto impulse =
+      c == std::string_view::npos ? std::nullopt : io::parse_number<double>(line.substr(a + 1, b - a - 1));
+  if (!search || *search >= searches || !impulse)
+    throw InputError(where + ": not a row of this max-push search's journal");
   const std::string_view outcome_text = line.substr(b + 1, c - b - 1);
   const std::optional<episode::Outcome> outcome = episode::outcome_from_string(outcome_text);
   if (!outcome)

@@ -6,10 +6,10 @@
 
 #include "dcmstress/campaign/campaign_output.hpp"
 #include "dcmstress/campaign/campaign_plan.hpp"
-#include "dcmstress/io/svg_polar_plot.hpp"
 #include "dcmstress/control/strategy.hpp"
 #include "dcmstress/executor/manifest.hpp"
 #include "dcmstress/io/csv_fields.hpp"
+#include "dcmstress/io/svg_polar_plot.hpp"
 #include "dcmstress/io/text_file.hpp"
 
 namespace dcmstress::maxpush {
@@ -22,7 +22,8 @@ const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff
 const char* support_text(dcm::Support support) { return support == dcm::Support::Single ? "SS" : "DS"; }
 
 std::string timing_text(const episode::PhaseTime& at) {
-  return "step " + std::to_string(at.step) + " " + support_text(at.support) + " + " + io::round_trip_text(at.offset) + " s";
+  return "step " + std::to_string(at.step) + " " + support_text(at.support) + " + " + io::round_trip_text(at.offset) +
+         " s";
 }
 
 /// The min, median and max of max_recovered over the phase sample of one strategy and direction.
@@ -59,14 +60,15 @@ std::string bracket_text(const SearchResult& r) {
 }
 
 std::string summary_csv(const MaxPushSpec& spec, const std::vector<SearchRow>& rows) {
-  std::string csv = "strategy,direction_deg,phases,min,median,max,campaign_max_recovered,campaign_min_fell,campaign_censored\n";
+  std::string csv =
+      "strategy,direction_deg,phases,min,median,max,campaign_max_recovered,campaign_min_fell,campaign_censored\n";
   for (std::size_t s = 0; s < spec.campaign.strategies.size(); ++s)
     for (std::size_t d = 0; d < spec.directions.size(); ++d) {
       const DirectionSummary sum = summarize(spec, rows, s, d);
       const SearchResult& c = sum.campaign->result;
       csv += control::strategy_name(spec.campaign.strategies[s]) + "," + io::round_trip_text(spec.directions[d]) + "," +
-             std::to_string(sum.phases) + "," + io::round_trip_text(sum.min) + "," + io::round_trip_text(sum.median) + "," +
-             io::round_trip_text(sum.max) + "," + io::round_trip_text(c.max_recovered) + "," +
+             std::to_string(sum.phases) + "," + io::round_trip_text(sum.min) + "," + io::round_trip_text(sum.median) +
+             "," + io::round_trip_text(sum.max) + "," + io::round_trip_text(c.max_recovered) + "," +
              (c.min_fell ? io::round_trip_text(*c.min_fell) : "") + "," + std::string(to_string(c.censoring)) + "\n";
     }
   return csv;
@@ -79,10 +81,11 @@ std::string csv_rows(const MaxPushSpec& spec, const std::vector<SearchRow>& rows
     const SearchResult& r = row.result;
     csv += control::strategy_name(spec.campaign.strategies[row.point.strategy]) + "," +
            io::round_trip_text(spec.directions[row.point.direction]) + "," + std::to_string(timing.at.step) + "," +
-           support_text(timing.at.support) + "," + io::round_trip_text(timing.at.offset) + "," + (timing.campaign ? "1" : "0") +
-           "," + (timing.sampled ? "1" : "0") + "," + io::round_trip_text(r.max_recovered) + "," +
-           (r.min_fell ? io::round_trip_text(*r.min_fell) : "") + "," + std::string(to_string(r.censoring)) + "," +
-           io::round_trip_text(spec.range.tolerance) + "," + std::to_string(r.episodes) + "," + std::to_string(row.errors) + "\n";
+           support_text(timing.at.support) + "," + io::round_trip_text(timing.at.offset) + "," +
+           (timing.campaign ? "1" : "0") + "," + (timing.sampled ? "1" : "0") + "," +
+           io::round_trip_text(r.max_recovered) + "," + (r.min_fell ? io::round_trip_text(*r.min_fell) : "") + "," +
+           std::string(to_string(r.censoring)) + "," + io::round_trip_text(spec.range.tolerance) + "," +
+           std::to_string(r.episodes) + "," + std::to_string(row.errors) + "\n";
   }
   return csv;
 }
@@ -90,7 +93,8 @@ std::string csv_rows(const MaxPushSpec& spec, const std::vector<SearchRow>& rows
 io::PolarPlot polar_plot(const MaxPushSpec& spec, const std::vector<SearchRow>& rows) {
   io::PolarPlot plot;
   plot.title = "Largest recoverable push on " + spec.campaign.base.push->link + " (" +
-               io::round_trip_text(spec.campaign.base.push->force.duration) + " s), " + timing_text(spec.timings.front().at) +
+               io::round_trip_text(spec.campaign.base.push->force.duration) + " s), " +
+               timing_text(spec.timings.front().at) +
                (spec.samples_phases() ? " and " + std::to_string(spec.timings.size() - 1) + " more timings" : "");
   plot.radius_label = "impulse [N s] (the largest recovered, robot heading up)";
   plot.compass = {"forward", "left", "backward", "right"};
@@ -122,8 +126,9 @@ std::string phase_sample_text(const MaxPushSpec& spec) {
   if (!spec.samples_phases()) return "no phase sample (the summary's min, median and max are the campaign timing's)";
   std::string steps;
   for (std::size_t step : spec.phase_steps) steps += (steps.empty() ? "" : ", ") + std::to_string(step);
-  return "phase sample: step(s) " + steps + ", " + std::to_string(spec.ss_phases) + " instant(s) of the single support and " +
-         std::to_string(spec.ds_phases) + " of the double support at fractions (k + 0.5)/n of the phase";
+  return "phase sample: step(s) " + steps + ", " + std::to_string(spec.ss_phases) +
+         " instant(s) of the single support and " + std::to_string(spec.ds_phases) +
+         " of the double support at fractions (k + 0.5)/n of the phase";
 }
 
 }  // namespace
@@ -136,13 +141,16 @@ std::string max_push_csv_header() {
 std::string resolved_max_push_json(const MaxPushSpec& spec) {
   nlohmann::json j = nlohmann::json::parse(campaign::resolved_campaign_json(spec.campaign));
   for (const char* unused : {"seed", "samples", "episodes", "table"}) j.erase(unused);
-  j["max_push"] = {{"min", spec.range.min},        {"max", spec.range.max},
-                   {"tolerance", spec.range.tolerance}, {"phase_steps", spec.phase_steps},
-                   {"ss_phases", spec.ss_phases},  {"ds_phases", spec.ds_phases},
-                   {"searches", search_count(spec)}};
+  j["max_push"] = {
+      {"min", spec.range.min},           {"max", spec.range.max},       {"tolerance", spec.range.tolerance},
+      {"phase_steps", spec.phase_steps}, {"ss_phases", spec.ss_phases}, {"ds_phases", spec.ds_phases},
+      {"searches", search_count(spec)}};
   for (const PushTiming& t : spec.timings)
-    j["timings"].push_back({{"step", t.at.step}, {"support", support_text(t.at.support)}, {"offset", t.at.offset},
-                            {"campaign", t.campaign}, {"sampled", t.sampled}});
+    j["timings"].push_back({{"step", t.at.step},
+                            {"support", support_text(t.at.support)},
+                            {"offset", t.at.offset},
+                            {"campaign", t.campaign},
+                            {"sampled", t.sampled}});
   return j.dump(2) + "\n";
 }
 
@@ -162,8 +170,10 @@ void write_max_push_manifest(const fs::path& out, const MaxPushSpec& spec, const
 std::string max_push_markdown(const MaxPushSpec& spec, const std::vector<SearchRow>& rows) {
   std::string md;
   for (std::size_t s = 0; s < spec.campaign.strategies.size(); ++s) {
-    md += "### " + control::strategy_name(spec.campaign.strategies[s]) + "\n\n| direction [deg] | at the campaign timing [N s] |";
-    md += spec.samples_phases() ? " min | median | max over the phases [N s] |\n| --- | --- | --- | --- | --- |\n" : "\n| --- | --- |\n";
+    md += "### " + control::strategy_name(spec.campaign.strategies[s]) +
+          "\n\n| direction [deg] | at the campaign timing [N s] |";
+    md += spec.samples_phases() ? " min | median | max over the phases [N s] |\n| --- | --- | --- | --- | --- |\n"
+                                : "\n| --- | --- |\n";
     for (std::size_t d = 0; d < spec.directions.size(); ++d) {
       const DirectionSummary sum = summarize(spec, rows, s, d);
       std::vector<std::string> cells{io::round_trip_text(spec.directions[d]), bracket_text(sum.campaign->result)};
@@ -187,11 +197,14 @@ void write_max_push_results(const fs::path& out, const MaxPushSpec& spec, const 
   const episode::Push& push = *spec.campaign.base.push;
   std::string report =
       "# Max-push report\n\nThe largest recoverable push impulse per strategy and direction (heading frame: 0 forward, 90 left, "
-      "180 backward, 270 right): " + std::to_string(rows.size()) + " searches, " + std::to_string(episodes) +
-      " episodes. episode::Push on " + push.link + " for " + io::round_trip_text(push.force.duration) + " s at the campaign timing " +
-      timing_text(spec.timings.front().at) + "; " + phase_sample_text(spec) + ".\n\n"
-      "Bisection between " + io::round_trip_text(spec.range.min) + " and " + io::round_trip_text(spec.range.max) +
-      " N s to a tolerance of " + io::round_trip_text(spec.range.tolerance) +
+      "180 backward, 270 right): " +
+      std::to_string(rows.size()) + " searches, " + std::to_string(episodes) + " episodes. episode::Push on " +
+      push.link + " for " + io::round_trip_text(push.force.duration) + " s at the campaign timing " +
+      timing_text(spec.timings.front().at) + "; " + phase_sample_text(spec) +
+      ".\n\n"
+      "Bisection between " +
+      io::round_trip_text(spec.range.min) + " and " + io::round_trip_text(spec.range.max) + " N s to a tolerance of " +
+      io::round_trip_text(spec.range.tolerance) +
       " N s: `a / b` = the largest recovered / the smallest falling impulse found (b - a <= tolerance), "
       "`>= max` = recovered at the top of the range, `< min` = fell at its bottom (counted as 0). Recovery need not be "
       "monotonic in the impulse: a bisection finds one transition, not necessarily the highest.\n\n" +

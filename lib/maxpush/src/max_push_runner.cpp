@@ -19,7 +19,8 @@ using TrialKey = std::pair<std::size_t, double>;  // search, impulse
 TrialRecord run_trial(const robot::RobotAssets& robot, const MaxPushSpec& spec, std::size_t index, double impulse) {
   TrialRecord record{index, impulse, episode::Outcome::Error, {}};
   try {
-    const episode::EpisodeResult result = episode::run_episode(robot, search_episode(spec, search_point(spec, index), impulse));
+    const episode::EpisodeResult result =
+        episode::run_episode(robot, search_episode(spec, search_point(spec, index), impulse));
     record.outcome = result.outcome;
     record.reason = result.reason;
   } catch (const std::exception& e) {
@@ -80,7 +81,8 @@ MaxPushReport run_max_push(const robot::RobotAssets& robot, const MaxPushSpec& s
   executor::TaskQueue queue(std::move(all));
   executor::run_task_pool(queue, search, {options.threads, options.stop});
   if (failure) std::rethrow_exception(failure);
-  std::sort(report.rows.begin(), report.rows.end(), [](const SearchRow& a, const SearchRow& b) { return a.index < b.index; });
+  std::sort(report.rows.begin(), report.rows.end(),
+            [](const SearchRow& a, const SearchRow& b) { return a.index < b.index; });
   return report;
 }
 

@@ -6,9 +6,9 @@
 
 #include "dcmstress/campaign/campaign_plan.hpp"
 #include "dcmstress/episode/episode_timeline.hpp"
+#include "dcmstress/input_error.hpp"
 #include "dcmstress/io/csv_fields.hpp"
 #include "dcmstress/robot/robot_assets.hpp"
-#include "dcmstress/input_error.hpp"
 
 namespace dcmstress::maxpush {
 namespace {
@@ -35,19 +35,22 @@ SearchPoint search_point(const MaxPushSpec& spec, std::size_t index) {
 
 episode::EpisodeSpec search_episode(const MaxPushSpec& spec, const SearchPoint& point, double impulse) {
   // The direction is the campaign's only list of more than one value, so case d has direction d.
-  episode::EpisodeSpec episode = campaign::episode_spec(spec.campaign, point.strategy, campaign::case_values(spec.campaign, point.direction));
+  episode::EpisodeSpec episode =
+      campaign::episode_spec(spec.campaign, point.strategy, campaign::case_values(spec.campaign, point.direction));
   episode.push->force.at = spec.timings.at(point.timing).at;
   episode.push->force.impulse = impulse;
   return episode;
 }
 
 void plan_timings(MaxPushSpec& spec) {
-  const episode::PhaseTime own = campaign::episode_spec(spec.campaign, 0, campaign::case_values(spec.campaign, 0)).push->force.at;
+  const episode::PhaseTime own =
+      campaign::episode_spec(spec.campaign, 0, campaign::case_values(spec.campaign, 0)).push->force.at;
   spec.timings = {PushTiming{own, true, !spec.samples_phases()}};
   const auto add = [&](std::size_t step, dcm::Support support, std::size_t count, double duration) {
     for (std::size_t k = 0; k < count; ++k) {
       // Rounded to 1 ns, so that e.g. 0.075 s is written as such.
-      const double offset = std::round(duration * static_cast<double>(2 * k + 1) / static_cast<double>(2 * count) * 1e9) / 1e9;
+      const double offset =
+          std::round(duration * static_cast<double>(2 * k + 1) / static_cast<double>(2 * count) * 1e9) / 1e9;
       const episode::PhaseTime at{step, support, offset};
       if (same_instant(at, own)) spec.timings.front().sampled = true;
       else spec.timings.push_back(PushTiming{at, false, true});
@@ -68,7 +71,8 @@ void validate_max_push(const MaxPushSpec& spec, const robot::RobotAssets& robot,
     try {
       episode::episode_timeline(search_episode(spec, SearchPoint{0, 0, t}, spec.range.min), footsteps);
     } catch (const InputError& e) {
-      throw InputError(file + ": " + (spec.timings[t].campaign ? "the push timing (" : "max_push: the sampled timing (") +
+      throw InputError(file + ": " +
+                       (spec.timings[t].campaign ? "the push timing (" : "max_push: the sampled timing (") +
                        timing_text(spec.timings[t].at) + "): " + e.what());
     }
   }

@@ -11,8 +11,8 @@
 namespace dcmstress::maxpush {
 namespace {
 
-constexpr double kMaxImpulse = 1e4;     // N s
-constexpr double kMaxPhases = 1000;     // instants of a phase
+constexpr double kMaxImpulse = 1e4;  // N s
+constexpr double kMaxPhases = 1000;  // instants of a phase
 constexpr double kMaxSearches = 1e6;
 
 std::size_t whole_number(io::StrictTomlTable& t, const char* key, double upper, const char* unit) {
@@ -37,7 +37,8 @@ void read_max_push(io::StrictTomlTable t, MaxPushSpec& spec) {
                                           : std::vector<double>{t.number("phase_steps", 0, 10000, "(step index)")};
     for (double s : steps) {
       if (s != std::floor(s)) t.error("phase_steps", "expected whole numbers (step indices)");
-      if (std::find(spec.phase_steps.begin(), spec.phase_steps.end(), static_cast<std::size_t>(s)) != spec.phase_steps.end())
+      if (std::find(spec.phase_steps.begin(), spec.phase_steps.end(), static_cast<std::size_t>(s)) !=
+          spec.phase_steps.end())
         t.error("phase_steps", "step " + std::to_string(static_cast<std::size_t>(s)) + " is listed twice");
       spec.phase_steps.push_back(static_cast<std::size_t>(s));
     }
@@ -52,7 +53,8 @@ MaxPushSpec parse_max_push_spec(const std::string& toml_text, const std::filesys
     if (root.has("max_push"))
       read_max_push(root.table("max_push", {"min", "max", "tolerance", "phase_steps", "ss_phases", "ds_phases"}), spec);
   };
-  spec.campaign = campaign::read_campaign_document(io::parse_toml(toml_text, file), file, campaign::CampaignCommand::MaxPush, read);
+  spec.campaign =
+      campaign::read_campaign_document(io::parse_toml(toml_text, file), file, campaign::CampaignCommand::MaxPush, read);
   for (const campaign::Parameter& p : spec.campaign.parameters) {
     if (p.target == campaign::ParameterTarget::DirectionDeg) spec.directions = p.values();
     if (p.target == campaign::ParameterTarget::Step && spec.phase_steps.empty())

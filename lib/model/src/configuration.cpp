@@ -25,8 +25,7 @@ void set_base_pose(const Eigen::Isometry3d& X_W_base, Eigen::Ref<Eigen::VectorXd
 }
 
 void integrate(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q,
-               const Eigen::Ref<const Eigen::VectorXd>& v, double dt,
-               Eigen::Ref<Eigen::VectorXd> q_out) {
+               const Eigen::Ref<const Eigen::VectorXd>& v, double dt, Eigen::Ref<Eigen::VectorXd> q_out) {
   assert(q.size() == model.nq() && v.size() == model.nv() && q_out.size() == model.nq());
   const Eigen::Quaterniond quat_W_base(q[6], q[3], q[4], q[5]);
   const Eigen::Vector3d rotation_W = v.segment<3>(3) * dt;

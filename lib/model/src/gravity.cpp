@@ -14,8 +14,7 @@ void generalized_gravity(const Model& model, Data& data) {
   for (std::size_t i = 1; i < bodies.size(); ++i) {
     const Eigen::Vector3d mr = data.mc_W_subtree[i] - bodies[i].subtree_mass * data.X_W_body[i].translation();
     // a . (mr x [0, 0, g])
-    data.g[static_cast<Eigen::Index>(5 + i)] =
-        kGravity * (data.axis_W[i].x() * mr.y() - data.axis_W[i].y() * mr.x());
+    data.g[static_cast<Eigen::Index>(5 + i)] = kGravity * (data.axis_W[i].x() * mr.y() - data.axis_W[i].y() * mr.x());
   }
 }
 

@@ -1,6 +1,6 @@
-#include "dcmstress/model/dynamics.hpp"
-
 #include <cassert>
+
+#include "dcmstress/model/dynamics.hpp"
 
 namespace dcmstress::model {
 namespace {
@@ -52,8 +52,8 @@ void rnea(const Model& model, Data& data, const double* vdot, Eigen::Ref<Eigen::
   // Base: v_O = v_base + p0 x w, so a_O = vdot_base + v_base x w + p0 x wdot.
   const Eigen::Vector3d p0 = data.X_W_body[0].translation();
   const Eigen::Vector3d wdot(vdot_at(3), vdot_at(4), vdot_at(5));
-  data.A_W_body[0].head<3>() = Eigen::Vector3d(vdot_at(0), vdot_at(1), vdot_at(2)) +
-                               data.v_W_body[0].cross(data.w_W_body[0]) + p0.cross(wdot);
+  data.A_W_body[0].head<3>() =
+      Eigen::Vector3d(vdot_at(0), vdot_at(1), vdot_at(2)) + data.v_W_body[0].cross(data.w_W_body[0]) + p0.cross(wdot);
   data.A_W_body[0].tail<3>() = wdot;
   for (std::size_t i = 1; i < bodies.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(5 + i);

@@ -49,8 +49,7 @@ Vector6d frame_velocity(const Model& model, const Data& data, FrameId frame) {
   return V_W_frame;
 }
 
-void frame_jacobian(const Model& model, const Data& data, FrameId frame,
-                    Eigen::Ref<Eigen::MatrixXd> J_W_frame) {
+void frame_jacobian(const Model& model, const Data& data, FrameId frame, Eigen::Ref<Eigen::MatrixXd> J_W_frame) {
   assert(J_W_frame.rows() == 6 && J_W_frame.cols() == model.nv());
   const Frame& f = model.frames()[frame];
   const Eigen::Vector3d p_W_frame = data.X_W_body[f.body] * f.X_body_frame.translation();

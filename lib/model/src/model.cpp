@@ -8,10 +8,8 @@
 
 namespace dcmstress::model {
 
-Model::Model(std::string name, std::vector<Body> bodies, std::vector<JointLimits> limits,
-             std::vector<Frame> frames)
-    : name_(std::move(name)), bodies_(std::move(bodies)), limits_(std::move(limits)),
-      frames_(std::move(frames)) {
+Model::Model(std::string name, std::vector<Body> bodies, std::vector<JointLimits> limits, std::vector<Frame> frames)
+    : name_(std::move(name)), bodies_(std::move(bodies)), limits_(std::move(limits)), frames_(std::move(frames)) {
   assert(!bodies_.empty() && limits_.size() + 1 == bodies_.size());
   for (std::size_t i = 1; i < bodies_.size(); ++i) {
     assert(bodies_[i].parent < i);
@@ -26,8 +24,7 @@ Model::Model(std::string name, std::vector<Body> bodies, std::vector<JointLimits
 }
 
 std::optional<FrameId> Model::find_frame(std::string_view name) const {
-  const auto it = std::find_if(frames_.begin(), frames_.end(),
-                               [&](const Frame& frame) { return frame.name == name; });
+  const auto it = std::find_if(frames_.begin(), frames_.end(), [&](const Frame& frame) { return frame.name == name; });
   if (it == frames_.end()) {
     return std::nullopt;
   }

@@ -71,8 +71,8 @@ Eigen::VectorXd nominal_stance(const Model& model, const StanceSpec& spec) {
     q[7 + joint] = position;
   }
   forward_kinematics(model, data, q);
-  const Eigen::Vector3d p_W_mid =
-      0.5 * (frame_pose(model, data, spec.left_sole).translation() + frame_pose(model, data, spec.right_sole).translation());
+  const Eigen::Vector3d p_W_mid = 0.5 * (frame_pose(model, data, spec.left_sole).translation() +
+                                         frame_pose(model, data, spec.right_sole).translation());
   q.head<3>() = -p_W_mid;
 
   const auto n_unknowns = static_cast<Eigen::Index>(3 + free_joints.size());

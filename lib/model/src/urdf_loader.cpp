@@ -71,8 +71,8 @@ Inertia link_inertia(const urdf::Link& link, const std::string& source) {
   const Eigen::Vector3d principal = eig.eigenvalues();  // ascending
   if (!I_inertial.allFinite() || !(principal[0] > 0.0)) {
     std::ostringstream msg;
-    msg << where << "inertia (ixx " << in.ixx << ", iyy " << in.iyy << ", izz " << in.izz << ", ixy "
-        << in.ixy << ", ixz " << in.ixz << ", iyz " << in.iyz << ") kg m^2 is not positive definite"
+    msg << where << "inertia (ixx " << in.ixx << ", iyy " << in.iyy << ", izz " << in.izz << ", ixy " << in.ixy
+        << ", ixz " << in.ixz << ", iyz " << in.iyz << ") kg m^2 is not positive definite"
         << " (smallest principal moment " << principal[0] << "; all must be > 0)";
     throw InputError(msg.str());
   }
@@ -101,8 +101,8 @@ void merge_inertia(Inertia& a, const Inertia& b, const Eigen::Isometry3d& X_a_b)
     const Eigen::Vector3d d = ci - c;
     return (mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose())).eval();
   };
-  a.I_com_B = a.I_com_B + shifted(a.mass, a.p_B_com) +
-              X_a_b.linear() * b.I_com_B * X_a_b.linear().transpose() + shifted(b.mass, c_b);
+  a.I_com_B = a.I_com_B + shifted(a.mass, a.p_B_com) + X_a_b.linear() * b.I_com_B * X_a_b.linear().transpose() +
+              shifted(b.mass, c_b);
   a.p_B_com = c;
   a.mass = m;
 }
@@ -119,7 +119,8 @@ JointLimits joint_limits(const urdf::Joint& joint, const std::string& source) {
       limits.upper = joint.limits->upper;
     }
   } else if (joint.type == urdf::Joint::REVOLUTE) {
-    throw InputError(where + "a revolute joint needs a <limit> element (lower, upper in rad, effort in N m, velocity in rad/s)");
+    throw InputError(
+        where + "a revolute joint needs a <limit> element (lower, upper in rad, effort in N m, velocity in rad/s)");
   }
   if (!(limits.lower < limits.upper)) {
     std::ostringstream msg;
@@ -204,11 +205,11 @@ class TreeBuilder {
 };
 
 // Builds the model from what urdfdom parsed, or throws naming `source`.
-Model build(const urdf::ModelInterfaceSharedPtr& urdf, const std::string& urdf_errors,
-            const std::string& source, std::span<const FrameSpec> frames) {
+Model build(const urdf::ModelInterfaceSharedPtr& urdf, const std::string& urdf_errors, const std::string& source,
+            std::span<const FrameSpec> frames) {
   if (!urdf) {
-    throw InputError(source + ": not a valid URDF: " +
-                     (urdf_errors.empty() ? std::string("urdfdom rejected it") : urdf_errors));
+    throw InputError(source +
+                     ": not a valid URDF: " + (urdf_errors.empty() ? std::string("urdfdom rejected it") : urdf_errors));
   }
   TreeBuilder tree(*urdf, source);
   tree.add_root(*urdf->getRoot());
@@ -231,8 +232,7 @@ Model build(const urdf::ModelInterfaceSharedPtr& urdf, const std::string& urdf_e
 
 }  // namespace
 
-Model build_model_from_xml(const std::string& urdf_xml, const std::string& source,
-                           std::span<const FrameSpec> frames) {
+Model build_model_from_xml(const std::string& urdf_xml, const std::string& source, std::span<const FrameSpec> frames) {
   CapturedUrdfErrors errors;
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(urdf_xml);
   return build(urdf, errors.text(), source, frames);

@@ -4,8 +4,8 @@
 
 #include <urdf_parser/urdf_parser.h>
 
-#include "dcmstress/robot/robot_model.hpp"
 #include "dcmstress/input_error.hpp"
+#include "dcmstress/robot/robot_model.hpp"
 
 namespace dcmstress::robot {
 namespace {
@@ -32,7 +32,8 @@ control::ControllerConfig controller_config(const RobotConfig& config, double t_
   c.strategy = strategy;
   c.gains = config.controller;
   c.foot_polygons = {polygon_of(config.feet.left.polygon), polygon_of(config.feet.right.polygon)};
-  c.virtual_foot = dcm::ConvexPolygon::rectangle(0.5 * config.feet.virtual_foot.x(), 0.5 * config.feet.virtual_foot.y());
+  c.virtual_foot =
+      dcm::ConvexPolygon::rectangle(0.5 * config.feet.virtual_foot.x(), 0.5 * config.feet.virtual_foot.y());
   c.step_limits = config.step_limits;
   c.frames.left_sole = std::string(kLeftSoleFrame);
   c.frames.right_sole = std::string(kRightSoleFrame);

@@ -10,8 +10,8 @@
 
 namespace dcmstress::robot {
 
-using io::StrictTomlTable;
 using io::parse_toml;
+using io::StrictTomlTable;
 namespace {
 
 // z of the cross product of (b - a) and (c - b).
@@ -71,7 +71,8 @@ RobotConfig parse_robot_config(const std::string& toml_text, const std::filesyst
   config.feet.left = read_foot(feet.table("left", foot_keys));
   config.feet.right = read_foot(feet.table("right", foot_keys));
 
-  StrictTomlTable stance = root.table("stance", {"knee_bend", "com_height", "step_width", "left_knee", "right_knee", "posture"});
+  StrictTomlTable stance =
+      root.table("stance", {"knee_bend", "com_height", "step_width", "left_knee", "right_knee", "posture"});
   config.stance.knee_bend = stance.number("knee_bend", 0.0, std::numbers::pi, "rad");
   config.stance.com_height = stance.number("com_height", 0.0, 3.0, "m", true);
   config.stance.step_width = stance.number("step_width", 0.0, 2.0, "m", true);

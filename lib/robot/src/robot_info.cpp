@@ -57,8 +57,8 @@ std::string robot_info_text(const std::filesystem::path& folder) {
   out << "  total mass    " << std::setprecision(2) << model.total_mass() << " kg\n";
   out << "  joints        " << model.n_joints() << " (q: " << model.nq() << ", v: " << model.nv() << ")\n";
   out << "  nominal stance: knee bend " << std::setprecision(3) << config.stance.knee_bend << " rad, step width "
-      << config.stance.step_width << " m, pelvis height " << robot.q_stance[2] << " m, CoM height "
-      << data.p_W_com.z() << " m (DCM dz " << config.stance.com_height << " m)\n";
+      << config.stance.step_width << " m, pelvis height " << robot.q_stance[2] << " m, CoM height " << data.p_W_com.z()
+      << " m (DCM dz " << config.stance.com_height << " m)\n";
   const Eigen::Vector2d left = extent(config.feet.left.polygon);
   const Eigen::Vector2d right = extent(config.feet.right.polygon);
   out << "  feet          left " << config.feet.left.link << " " << left.x() << " m x " << left.y() << " m, right "

@@ -76,8 +76,8 @@ Eigen::VectorXd robot_nominal_stance(const model::Model& model, const RobotConfi
     const model::JointLimits& limits = model.joint_limits()[static_cast<std::size_t>(k)];
     if (q[7 + k] < limits.lower || q[7 + k] > limits.upper) {
       std::ostringstream msg;
-      msg << where << "in the nominal stance joint '" << model.joint_names()[static_cast<std::size_t>(k)]
-          << "' is at " << q[7 + k] << " rad, outside its limits [" << limits.lower << ", " << limits.upper
+      msg << where << "in the nominal stance joint '" << model.joint_names()[static_cast<std::size_t>(k)] << "' is at "
+          << q[7 + k] << " rad, outside its limits [" << limits.lower << ", " << limits.upper
           << "] rad (change knee_bend or step_width)";
       throw InputError(msg.str());
     }
@@ -87,9 +87,9 @@ Eigen::VectorXd robot_nominal_stance(const model::Model& model, const RobotConfi
   model::center_of_mass(model, data);
   if (std::abs(data.p_W_com.z() - config.stance.com_height) > kComHeightTolerance) {
     std::ostringstream msg;
-    msg << where << "com_height " << config.stance.com_height << " m differs from the CoM height "
-        << data.p_W_com.z() << " m of the nominal stance (knee_bend " << config.stance.knee_bend
-        << " rad) by more than " << kComHeightTolerance << " m";
+    msg << where << "com_height " << config.stance.com_height << " m differs from the CoM height " << data.p_W_com.z()
+        << " m of the nominal stance (knee_bend " << config.stance.knee_bend << " rad) by more than "
+        << kComHeightTolerance << " m";
     throw InputError(msg.str());
   }
   return q;

@@ -1,12 +1,11 @@
 #pragma once
 // Eigen <-> Bullet value conversions (double precision build of Bullet).
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <LinearMath/btQuaternion.h>
 #include <LinearMath/btTransform.h>
 #include <LinearMath/btVector3.h>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 namespace dcmstress::sim {
 

@@ -42,9 +42,7 @@ btCollisionShape* make_primitive(const CollisionPrimitive& p, std::vector<std::u
     case CollisionPrimitive::Kind::kCylinder:
       shape = std::make_unique<btCylinderShapeZ>(btVector3(p.size.x(), p.size.x(), 0.5 * p.size.y()));
       break;
-    case CollisionPrimitive::Kind::kSphere:
-      shape = std::make_unique<btSphereShape>(p.size.x());
-      break;
+    case CollisionPrimitive::Kind::kSphere: shape = std::make_unique<btSphereShape>(p.size.x()); break;
   }
   if (p.kind != CollisionPrimitive::Kind::kSphere) shape->setMargin(kShapeMargin);
   shapes.push_back(std::move(shape));

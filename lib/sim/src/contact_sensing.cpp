@@ -1,10 +1,10 @@
 #include "contact_sensing.hpp"
 
+#include <utility>
+
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-
-#include <utility>
 
 #include "bullet_convert.hpp"
 

@@ -3,8 +3,9 @@
 // summed over one step: foot wrenches and centres of pressure, and whether a
 // link other than a foot touches the ground.
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "dcmstress/sim/robot_state.hpp"
 
@@ -31,9 +32,9 @@ class ContactSensor {
 
  private:
   struct Sums {
-    Eigen::Vector3d impulse_W = Eigen::Vector3d::Zero();              // Ns
-    Eigen::Vector3d moment_W_o = Eigen::Vector3d::Zero();             // Nms about the world origin
-    double normal_impulse = 0.0;                                      // Ns
+    Eigen::Vector3d impulse_W = Eigen::Vector3d::Zero();   // Ns
+    Eigen::Vector3d moment_W_o = Eigen::Vector3d::Zero();  // Nms about the world origin
+    double normal_impulse = 0.0;                           // Ns
     int points_last_substep = 0;
     Eigen::Vector3d normal_weighted_point = Eigen::Vector3d::Zero();  // Ns m
   };

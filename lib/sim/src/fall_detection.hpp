@@ -1,10 +1,11 @@
 #pragma once
 // The fall rules of FallConfig, evaluated after a step.
 
-#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "dcmstress/sim/fall.hpp"
 #include "dcmstress/sim/sim_config.hpp"

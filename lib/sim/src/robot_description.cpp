@@ -1,11 +1,11 @@
 #include "robot_description.hpp"
 
-#include <urdf_model/model.h>
-
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <string>
+
+#include <Eigen/Eigenvalues>
+#include <urdf_model/model.h>
 
 #include "dcmstress/input_error.hpp"
 
@@ -72,9 +72,7 @@ class Builder {
       if (!child) fail("joint '" + joint->name + "'", "its child link '" + joint->child_link_name + "' does not exist");
       const Eigen::Isometry3d X_L_J = to_isometry(joint->parent_to_joint_origin_transform);
       switch (joint->type) {
-        case urdf::Joint::FIXED:
-          visit(*child, segment, X_S_L * X_L_J);
-          break;
+        case urdf::Joint::FIXED: visit(*child, segment, X_S_L * X_L_J); break;
         case urdf::Joint::REVOLUTE:
         case urdf::Joint::CONTINUOUS:
           visit(*child, open_moving_segment(*joint, segment, X_S_L * X_L_J), Eigen::Isometry3d::Identity());
@@ -148,8 +146,7 @@ class Builder {
           c.size = Eigen::Vector3d(sphere.radius, 0.0, 0.0);
           break;
         }
-        default:
-          fail("link '" + link.name + "' <collision>", "only box, cylinder and sphere geometries are supported");
+        default: fail("link '" + link.name + "' <collision>", "only box, cylinder and sphere geometries are supported");
       }
       const int used = c.kind == CollisionPrimitive::Kind::kBox        ? 3
                        : c.kind == CollisionPrimitive::Kind::kCylinder ? 2

@@ -3,12 +3,13 @@
 // by fixed joints, lumped), each with its principal-axes centre-of-mass frame,
 // collision primitives and the revolute joint into it.
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <map>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace urdf {
 class ModelInterface;

@@ -1,13 +1,13 @@
 #include "dcmstress/sim/simulator.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
-
-#include <algorithm>
-#include <stdexcept>
-#include <string>
 
 #include "bullet_convert.hpp"
 #include "bullet_world.hpp"

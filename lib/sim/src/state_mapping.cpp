@@ -1,8 +1,8 @@
 #include "state_mapping.hpp"
 
-#include <BulletDynamics/Featherstone/btMultiBody.h>
-
 #include <cassert>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include "bullet_convert.hpp"
 

@@ -2,9 +2,10 @@
 // The shared-convention state (base = root link frame) to and from Bullet's
 // state (base = the base's principal CoM frame, docs/bullet.md pitfall 8).
 
+#include <vector>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <vector>
 
 #include "robot_description.hpp"
 

@@ -1,8 +1,9 @@
 #pragma once
 // Planar convex hulls for the support polygon of the feet in contact.
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace dcmstress::sim {
 

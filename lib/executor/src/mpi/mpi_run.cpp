@@ -27,7 +27,8 @@ class MpiSession {
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
     if (provided < MPI_THREAD_SERIALIZED) {
       MPI_Finalize();
-      throw std::runtime_error("this MPI library does not allow threads to take turns at MPI calls (MPI_THREAD_SERIALIZED)");
+      throw std::runtime_error(
+          "this MPI library does not allow threads to take turns at MPI calls (MPI_THREAD_SERIALIZED)");
     }
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);

@@ -19,7 +19,6 @@ using namespace mpi_protocol;
 /// (MPI_THREAD_SERIALIZED): a request and its reply under one lock.
 class CoordinatorLink final : public TaskSource, public RowSink {
  public:
-
   std::optional<std::size_t> next() override {
     std::uint64_t index = kNoMoreWork;
     const std::lock_guard lock(mutex_);

@@ -22,7 +22,7 @@ using CampaignExtras = std::function<void(io::StrictTomlTable& root)>;
 
 /// The campaign of a parsed file; `extras` (if any) is called last with its top-level table.
 /// @throws dcmstress::InputError naming the file, the line and the key.
-CampaignSpec read_campaign_document(const toml::table& document, const std::filesystem::path& file, CampaignCommand command,
-                                    const CampaignExtras& extras = {});
+CampaignSpec read_campaign_document(const toml::table& document, const std::filesystem::path& file,
+                                    CampaignCommand command, const CampaignExtras& extras = {});
 
 }  // namespace dcmstress::campaign

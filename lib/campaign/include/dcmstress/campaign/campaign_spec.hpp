@@ -14,8 +14,8 @@
 
 #include <Eigen/Core>
 
-#include "dcmstress/episode/episode_spec.hpp"
 #include "dcmstress/control/strategy.hpp"
+#include "dcmstress/episode/episode_spec.hpp"
 
 namespace dcmstress::campaign {
 
@@ -41,11 +41,11 @@ enum class ParameterTarget { Step, Phase, Offset, Fraction, DirectionDeg, Impuls
 
 /// One sampled column of episodes.csv, e.g. "push.impulse".
 struct Parameter {
-  std::string name;                  ///< "<perturbation>.<key>"
+  std::string name;  ///< "<perturbation>.<key>"
   ParameterTarget target = ParameterTarget::Impulse;
-  bool swing = false;                ///< of the swing-foot disturbance, else of the push
+  bool swing = false;  ///< of the swing-foot disturbance, else of the push
   ParameterSource source;
-  std::vector<std::string> labels;   ///< for categorical values (phase: "SS", "DS"), indexed by value
+  std::vector<std::string> labels;  ///< for categorical values (phase: "SS", "DS"), indexed by value
 
   bool is_list() const { return std::holds_alternative<std::vector<double>>(source); }
   const std::vector<double>& values() const { return std::get<std::vector<double>>(source); }
@@ -60,20 +60,20 @@ inline constexpr const char* kSwingTouchdownErrorAxis = "swing_touchdown_error_x
 /// The two parameters recovery.csv and the plots bin by, and their bin edges
 /// (empty: one bin per value of a list parameter).
 struct TableAxis {
-  std::string parameter;       ///< a Parameter name, or kSwingTouchdownErrorAxis; empty: no binning
-  std::vector<double> edges;   ///< ascending; bin j is [edges[j], edges[j+1]), the last one closed
+  std::string parameter;      ///< a Parameter name, or kSwingTouchdownErrorAxis; empty: no binning
+  std::vector<double> edges;  ///< ascending; bin j is [edges[j], edges[j+1]), the last one closed
   /// Bins by the result column kSwingTouchdownErrorAxis (edges required);
   /// episodes without that value (no touchdown) are in no bin, only in the totals.
   bool result = false;
 };
 
 struct CampaignSpec {
-  episode::EpisodeSpec base;                          ///< robot, gait, termination; push and swing_disturbance
-                                             ///< when the campaign has them (values set per episode)
-  std::vector<control::Strategy> strategies; ///< compared on the same perturbations
+  episode::EpisodeSpec base;                  ///< robot, gait, termination; push and swing_disturbance
+                                              ///< when the campaign has them (values set per episode)
+  std::vector<control::Strategy> strategies;  ///< compared on the same perturbations
   std::uint64_t seed = 1;
-  std::size_t samples = 1;                   ///< draws of the distributions per combination of the lists
-  std::vector<Parameter> parameters;         ///< in column order
+  std::size_t samples = 1;            ///< draws of the distributions per combination of the lists
+  std::vector<Parameter> parameters;  ///< in column order
   TableAxis x, y;
 };
 

@@ -21,17 +21,17 @@ namespace dcmstress::campaign {
 
 struct EpisodeRecord {
   std::size_t index = 0;
-  std::size_t strategy = 0;            ///< index into CampaignSpec::strategies
-  std::vector<double> values;          ///< one per parameter, column order
+  std::size_t strategy = 0;    ///< index into CampaignSpec::strategies
+  std::vector<double> values;  ///< one per parameter, column order
   episode::Outcome outcome = episode::Outcome::Error;
-  std::string reason;                  ///< without commas, quotes or line breaks
-  std::optional<double> fall_time;     ///< s
-  double end_time = 0.0;               ///< s
+  std::string reason;               ///< without commas, quotes or line breaks
+  std::optional<double> fall_time;  ///< s
+  double end_time = 0.0;            ///< s
   int steps_completed = 0;
-  double max_dcm_error = 0.0;          ///< m
-  double rms_dcm_error = 0.0;          ///< m
-  double max_step_adjustment = 0.0;    ///< m
-  double max_touchdown_error = 0.0;    ///< m, over the touchdowns
+  double max_dcm_error = 0.0;                     ///< m
+  double rms_dcm_error = 0.0;                     ///< m
+  double max_step_adjustment = 0.0;               ///< m
+  double max_touchdown_error = 0.0;               ///< m, over the touchdowns
   std::optional<double> swing_touchdown_error_x;  ///< m, episode::EpisodeResult::swing_touchdown_error_x
 };
 

@@ -26,7 +26,7 @@ struct Bin {
 };
 
 struct RecoveryCell {
-  std::size_t n = 0;          ///< recovered + fell
+  std::size_t n = 0;  ///< recovered + fell
   std::size_t recovered = 0;
   std::size_t errors = 0;
   double rate() const { return n ? static_cast<double>(recovered) / static_cast<double>(n) : 0.0; }

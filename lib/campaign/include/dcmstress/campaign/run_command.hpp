@@ -22,13 +22,13 @@ namespace dcmstress::campaign {
 struct RunRequest {
   std::filesystem::path campaign_file;
   std::filesystem::path out;
-  unsigned threads = 1;                      ///< per rank
+  unsigned threads = 1;  ///< per rank
   executor::Shard shard;
   executor::ExistingResults existing = executor::ExistingResults::Refuse;
-  executor::MpiLaunch mpi;                   ///< run as a rank of an MPI job when active()
-  bool quiet = false;                        ///< no progress on stderr
-  std::optional<std::size_t> inject_failure; ///< test hook: this episode throws instead of running
-  std::string command_line;                  ///< for the manifest
+  executor::MpiLaunch mpi;                    ///< run as a rank of an MPI job when active()
+  bool quiet = false;                         ///< no progress on stderr
+  std::optional<std::size_t> inject_failure;  ///< test hook: this episode throws instead of running
+  std::string command_line;                   ///< for the manifest
 };
 
 /// Runs the request; on the rank holding the output (rank 0, or the only

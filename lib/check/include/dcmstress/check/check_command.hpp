@@ -11,9 +11,9 @@
 namespace dcmstress::check {
 
 struct CheckRequest {
-  std::string dir;       ///< output folder of run, merge or max-push
-  std::string baseline;  ///< a folder holding recovery.csv and/or max_push.csv, or one such file
-  std::string junit;     ///< JUnit XML file to write, or empty
+  std::string dir;                       ///< output folder of run, merge or max-push
+  std::string baseline;                  ///< a folder holding recovery.csv and/or max_push.csv, or one such file
+  std::string junit;                     ///< JUnit XML file to write, or empty
   double tolerance = 0.1;                ///< allowed drop of a bin's recovery rate, in [0, 1]
   std::optional<double> push_tolerance;  ///< N s, allowed drop of a max push (default: see push_check.hpp)
 };

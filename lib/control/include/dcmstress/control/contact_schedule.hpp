@@ -22,14 +22,13 @@
 namespace dcmstress::control {
 
 struct ContactState {
-  std::array<double, 2> share_limit{1.0, 1.0};  ///< left, right: 0 (no load) .. 1
+  std::array<double, 2> share_limit{1.0, 1.0};   ///< left, right: 0 (no load) .. 1
   std::array<bool, 2> swing_task{false, false};  ///< left, right: follows the swing reference
 };
 
 class ContactSchedule {
  public:
-  ContactSchedule(const ContactConfig& config, const dcm::Timing& timing) noexcept
-      : config_(config), timing_(timing) {}
+  ContactSchedule(const ContactConfig& config, const dcm::Timing& timing) noexcept : config_(config), timing_(timing) {}
 
   /// normal_force: measured normal force of the left and right foot, N.
   /// Allocation-free; calls come with increasing time.

@@ -32,25 +32,25 @@ struct Gains {
 
 /// Names of the model frames the controller works with.
 struct ControllerFrames {
-  std::string left_sole = "l_sole";   ///< sole frame: foot centre on the sole, foot axes
+  std::string left_sole = "l_sole";  ///< sole frame: foot centre on the sole, foot axes
   std::string right_sole = "r_sole";
-  std::string torso = "torso";        ///< frame whose orientation the torso task holds upright
+  std::string torso = "torso";  ///< frame whose orientation the torso task holds upright
 };
 
 /// Contact switching around lift-off and touchdown.
 struct ContactConfig {
-  double ramp_time = 0.03;           ///< s, a foot's load share ramps in/out over this time
-  double touchdown_force = 30.0;     ///< N, normal force above which a foot counts as landed
+  double ramp_time = 0.03;        ///< s, a foot's load share ramps in/out over this time
+  double touchdown_force = 30.0;  ///< N, normal force above which a foot counts as landed
 };
 
 struct ControllerConfig {
-  dcm::Timing timing;                 ///< T_SS, T_DS, dz
+  dcm::Timing timing;  ///< T_SS, T_DS, dz
   Strategy strategy;
   Gains gains;
   /// m, the real soles (left, right), in their sole frames.
   std::array<dcm::ConvexPolygon, 2> foot_polygons{dcm::ConvexPolygon::rectangle(0.095, 0.0475),
                                                   dcm::ConvexPolygon::rectangle(0.095, 0.0475)};
-  dcm::ConvexPolygon virtual_foot = dcm::ConvexPolygon::rectangle(0.05, 0.03);     ///< m, V~ (seed paper VI)
+  dcm::ConvexPolygon virtual_foot = dcm::ConvexPolygon::rectangle(0.05, 0.03);  ///< m, V~ (seed paper VI)
   dcm::StepLimits step_limits;
   SwingConfig swing;
   WrenchDistributionConfig wrench;

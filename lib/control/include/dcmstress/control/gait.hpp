@@ -38,7 +38,7 @@ dcm::Side first_swing_side(const GaitSpec& spec) noexcept;
 /// (sole centres and yaws). The plan's capacity is its size plus
 /// `spare_capacity`, for footsteps a controller may add later.
 /// @throws std::invalid_argument if steps < 1 or step_width <= 0.
-dcm::FootstepPlan plan_gait(const GaitSpec& spec, const dcm::Footstep& left_foot,
-                            const dcm::Footstep& right_foot, std::size_t spare_capacity = 0);
+dcm::FootstepPlan plan_gait(const GaitSpec& spec, const dcm::Footstep& left_foot, const dcm::Footstep& right_foot,
+                            std::size_t spare_capacity = 0);
 
 }  // namespace dcmstress::control

@@ -24,8 +24,7 @@ class Quintic {
   Quintic() = default;
 
   /// The segment from `from` at tau = 0 to `to` at tau = duration (> 0).
-  Quintic(const Sample<Dim>& from, const Sample<Dim>& to, double duration)
-      : duration_(duration) {
+  Quintic(const Sample<Dim>& from, const Sample<Dim>& to, double duration) : duration_(duration) {
     const double T = duration, T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
     const Vec dp = to.p - from.p - from.v * T - 0.5 * from.a * T2;
     const Vec dv = to.v - from.v - from.a * T;

@@ -46,11 +46,11 @@
 namespace dcmstress::control {
 
 struct PipelineInput {
-  double t = 0.0;                                    ///< s, walk time (the plan's global time)
-  Eigen::Vector3d xi_W = Eigen::Vector3d::Zero();    ///< m, measured DCM
+  double t = 0.0;                                  ///< s, walk time (the plan's global time)
+  Eigen::Vector3d xi_W = Eigen::Vector3d::Zero();  ///< m, measured DCM
   std::array<Eigen::Vector3d, 2> p_W_sole{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-                                                     ///< m, measured sole centres, left and right
-  std::array<double, 2> yaw_sole{0.0, 0.0};          ///< rad, measured sole headings, left and right
+  ///< m, measured sole centres, left and right
+  std::array<double, 2> yaw_sole{0.0, 0.0};  ///< rad, measured sole headings, left and right
 };
 
 /// A footstep taken as landed at the start of a double support.
@@ -64,15 +64,15 @@ struct Touchdown {
 
 struct PipelineOutput {
   dcm::Phase phase;
-  dcm::DcmReference planned;     ///< from the (touchdown-updated) plan
-  dcm::DcmReference reference;   ///< after push and stumble recovery: what the DCM law tracks
+  dcm::DcmReference planned;                      ///< from the (touchdown-updated) plan
+  dcm::DcmReference reference;                    ///< after push and stumble recovery: what the DCM law tracks
   std::optional<dcm::StepAdjustment> adjustment;  ///< when the stepping strategy ran
-  bool swinging = false;         ///< single support: one foot follows `swing`
+  bool swinging = false;                          ///< single support: one foot follows `swing`
   dcm::Side swing_side = dcm::Side::Left;
-  SwingReference swing;          ///< in a double support: the landing foot's late-touchdown
-                                 ///< reference, followed until its touchdown is confirmed
+  SwingReference swing;  ///< in a double support: the landing foot's late-touchdown
+                         ///< reference, followed until its touchdown is confirmed
   Eigen::Vector3d p_W_swing_target = Eigen::Vector3d::Zero();  ///< m, the (adjusted) landing target
-  std::optional<Touchdown> touchdown;  ///< set on the tick a double support begins
+  std::optional<Touchdown> touchdown;                          ///< set on the tick a double support begins
 };
 
 class ReferencePipeline {

@@ -10,9 +10,9 @@ namespace dcmstress::control {
 
 /// When the stepping strategy (seed paper section IV) may move footsteps.
 enum class Stepping {
-  Off,                 ///< `ankle`: the CoP within the real foot is all there is
-  SingleAndDouble,     ///< `ankle+stepping`: the paper, active in SS and DS
-  SingleSupportOnly,   ///< `ankle+stepping-ss`: as in earlier work, SS only
+  Off,                ///< `ankle`: the CoP within the real foot is all there is
+  SingleAndDouble,    ///< `ankle+stepping`: the paper, active in SS and DS
+  SingleSupportOnly,  ///< `ankle+stepping-ss`: as in earlier work, SS only
 };
 
 struct Strategy {

@@ -49,8 +49,8 @@ class SwingTrajectory {
   explicit SwingTrajectory(const SwingConfig& config = {}) : config_(config) {}
 
   /// Begins a swing of `duration` seconds from the lift-off sole pose.
-  void start(const Eigen::Vector3d& p_W_liftoff, double yaw_liftoff,
-             const Eigen::Vector3d& p_W_target, double duration);
+  void start(const Eigen::Vector3d& p_W_liftoff, double yaw_liftoff, const Eigen::Vector3d& p_W_target,
+             double duration);
 
   /// The reference at local swing time t >= 0 for the current target; a moved
   /// target is re-planned from the reference state at this t. For t > duration:

@@ -21,17 +21,17 @@ namespace dcmstress::control {
 
 /// What one tick measured and decided, for logs and metrics.
 struct TickLog {
-  double t = 0.0;                                        ///< s, walk time
+  double t = 0.0;  ///< s, walk time
   dcm::Phase phase;
-  Eigen::Vector3d p_W_com = Eigen::Vector3d::Zero();     ///< m
-  Eigen::Vector3d xi_W = Eigen::Vector3d::Zero();        ///< m, measured DCM
-  Eigen::Vector3d xi_W_plan = Eigen::Vector3d::Zero();   ///< m, planned DCM
-  Eigen::Vector3d xi_W_ref = Eigen::Vector3d::Zero();    ///< m, reference DCM (after push/stumble recovery)
-  Eigen::Vector3d v_W_ref = Eigen::Vector3d::Zero();     ///< m, reference VRP
-  Eigen::Vector3d v_W_cmd = Eigen::Vector3d::Zero();     ///< m, commanded VRP (eq. (10))
+  Eigen::Vector3d p_W_com = Eigen::Vector3d::Zero();    ///< m
+  Eigen::Vector3d xi_W = Eigen::Vector3d::Zero();       ///< m, measured DCM
+  Eigen::Vector3d xi_W_plan = Eigen::Vector3d::Zero();  ///< m, planned DCM
+  Eigen::Vector3d xi_W_ref = Eigen::Vector3d::Zero();   ///< m, reference DCM (after push/stumble recovery)
+  Eigen::Vector3d v_W_ref = Eigen::Vector3d::Zero();    ///< m, reference VRP
+  Eigen::Vector3d v_W_cmd = Eigen::Vector3d::Zero();    ///< m, commanded VRP (eq. (10))
   std::array<Eigen::Vector3d, 2> p_W_sole{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< m
   std::array<Eigen::Vector3d, 2> f_W_foot{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< N, commanded
-  Eigen::Vector2d dp = Eigen::Vector2d::Zero();          ///< m, footstep adjustment after clamping
+  Eigen::Vector2d dp = Eigen::Vector2d::Zero();  ///< m, footstep adjustment after clamping
   bool cmp_saturated = false;
 };
 

@@ -35,7 +35,7 @@ struct WholeBodyTask {
   Eigen::Vector3d F_W = Eigen::Vector3d::Zero();  ///< N, desired total contact force on the robot
   double heading = 0.0;                           ///< rad, desired torso yaw
   ContactState contacts;
-  SwingReference swing;                           ///< for the foot whose swing_task is set
+  SwingReference swing;  ///< for the foot whose swing_task is set
 };
 
 /// The measured frames the controller uses, from one model update.
@@ -50,8 +50,7 @@ class WholeBodyController {
  public:
   /// q_posture: the nominal configuration (7 + n) the posture task holds.
   /// @throws std::invalid_argument if a frame of config.frames is missing.
-  WholeBodyController(const model::Model& model, const ControllerConfig& config,
-                      const Eigen::VectorXd& q_posture);
+  WholeBodyController(const model::Model& model, const ControllerConfig& config, const Eigen::VectorXd& q_posture);
 
   /// Reads the frames from data (after model::update).
   void measure(const model::Data& data, MeasuredFrames& frames) const;
@@ -75,13 +74,13 @@ class WholeBodyController {
   std::array<model::FrameId, 2> sole_;
   model::FrameId torso_;
   Eigen::VectorXd q_posture_;
-  Eigen::VectorXd posture_mask_;  ///< 1 for joints off the legs, 0 on a leg (size n)
+  Eigen::VectorXd posture_mask_;        ///< 1 for joints off the legs, 0 on a leg (size n)
   std::array<int, 2> leg_first_{0, 0};  ///< first joint index of each leg
   std::array<int, 2> leg_size_{0, 0};   ///< joints of each leg (contiguous in the joint order)
-  Eigen::VectorXd qdd_leg_;       ///< rad/s^2 workspace
-  Eigen::VectorXd effort_limit_;  ///< N m (size n)
-  Eigen::MatrixXd J_;             ///< 6 x (6 + n) workspace
-  Eigen::VectorXd tau_;           ///< N m (size n)
+  Eigen::VectorXd qdd_leg_;             ///< rad/s^2 workspace
+  Eigen::VectorXd effort_limit_;        ///< N m (size n)
+  Eigen::MatrixXd J_;                   ///< 6 x (6 + n) workspace
+  Eigen::VectorXd tau_;                 ///< N m (size n)
   WrenchDistribution wrenches_;
 };
 

@@ -40,15 +40,15 @@ struct SupportFoot {
   Eigen::Vector3d p_W_sole = Eigen::Vector3d::Zero();  ///< m, sole frame origin
   double yaw = 0.0;                                    ///< rad, sole heading
   const dcm::ConvexPolygon* polygon = nullptr;         ///< real foot, sole frame xy
-  double share_limit = 0.0;  ///< 1, largest share of the load, 0 (swing) .. 1 (stance)
+  double share_limit = 0.0;                            ///< 1, largest share of the load, 0 (swing) .. 1 (stance)
 };
 
 /// The wrench the ground is to apply to one foot.
 struct FootWrench {
-  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();        ///< N, force
-  Eigen::Vector3d tau_W_sole = Eigen::Vector3d::Zero(); ///< N m, torque about the sole origin
-  Eigen::Vector2d cop_W = Eigen::Vector2d::Zero();      ///< m, centre of pressure
-  double share = 0.0;                                   ///< 1, fraction of the total load
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();         ///< N, force
+  Eigen::Vector3d tau_W_sole = Eigen::Vector3d::Zero();  ///< N m, torque about the sole origin
+  Eigen::Vector2d cop_W = Eigen::Vector2d::Zero();       ///< m, centre of pressure
+  double share = 0.0;                                    ///< 1, fraction of the total load
 };
 
 /// The distributed wrench and what saturated on the way.
@@ -63,9 +63,8 @@ struct WrenchDistribution {
 /// CoM) over the feet whose share_limit > 0. Allocation-free.
 /// Requires at least one foot with share_limit > 0 and a polygon. The support
 /// region is the convex hull of the loaded feet's polygons.
-WrenchDistribution distribute_wrench(const WrenchDistributionConfig& config,
-                                     const Eigen::Vector3d& F_W, const Eigen::Vector3d& M_W_com,
-                                     const Eigen::Vector3d& p_W_com,
+WrenchDistribution distribute_wrench(const WrenchDistributionConfig& config, const Eigen::Vector3d& F_W,
+                                     const Eigen::Vector3d& M_W_com, const Eigen::Vector3d& p_W_com,
                                      const std::array<SupportFoot, 2>& feet);
 
 }  // namespace dcmstress::control

@@ -30,9 +30,9 @@ namespace dcmstress::dcm {
 enum class Support { Single, Double };
 
 struct Phase {
-  std::size_t step = 0;              ///< step index i, 0 .. n-2
+  std::size_t step = 0;  ///< step index i, 0 .. n-2
   Support support = Support::Double;
-  double t = 0.0;                    ///< s, local time since the phase started
+  double t = 0.0;  ///< s, local time since the phase started
 };
 
 /// Start of the rest phase: T_DS + (n - 2)(T_SS + T_DS), s (n >= 3 footsteps).

@@ -48,10 +48,10 @@ class PhaseCoefficients {
   /// alpha_DS(t), beta_DS(t), gamma_DS(t) with a single exponential (hot path).
   DoubleSupportCoefficients double_support(double t) const noexcept;
 
-  double alpha_ds0() const noexcept { return a0_; }  ///< alpha_DS(0)
-  double beta_ds0() const noexcept { return b0_; }   ///< beta_DS(0)
-  double gamma_ds0() const noexcept { return g0_; }  ///< gamma_DS(0)
-  double gamma_ss0() const noexcept { return gs0_; } ///< gamma_SS(0)
+  double alpha_ds0() const noexcept { return a0_; }   ///< alpha_DS(0)
+  double beta_ds0() const noexcept { return b0_; }    ///< beta_DS(0)
+  double gamma_ds0() const noexcept { return g0_; }   ///< gamma_DS(0)
+  double gamma_ss0() const noexcept { return gs0_; }  ///< gamma_SS(0)
 
  private:
   Timing timing_;

@@ -33,25 +33,25 @@ std::optional<Outcome> outcome_from_string(std::string_view text) noexcept;
 /// A touchdown: where the swing foot was sent and where it landed.
 struct TouchdownRecord {
   std::size_t footstep = 0;
-  double t = 0.0;                                        ///< s, episode time
-  Eigen::Vector3d p_W_target = Eigen::Vector3d::Zero();  ///< m
-  Eigen::Vector3d p_W_landed = Eigen::Vector3d::Zero();  ///< m
-  double yaw_target = 0.0;                               ///< rad
-  double yaw_landed = 0.0;                               ///< rad
-  double error() const { return (p_W_landed - p_W_target).head<2>().norm(); }  ///< m, in xy
+  double t = 0.0;                                                                              ///< s, episode time
+  Eigen::Vector3d p_W_target = Eigen::Vector3d::Zero();                                        ///< m
+  Eigen::Vector3d p_W_landed = Eigen::Vector3d::Zero();                                        ///< m
+  double yaw_target = 0.0;                                                                     ///< rad
+  double yaw_landed = 0.0;                                                                     ///< rad
+  double error() const { return (p_W_landed - p_W_target).head<2>().norm(); }                  ///< m, in xy
   double yaw_error() const { return std::abs(control::wrap_angle(yaw_landed - yaw_target)); }  ///< rad
 };
 
 struct EpisodeResult {
   Outcome outcome = Outcome::Error;
-  std::string reason;                 ///< fall reason, "walk_completed", "settled", "max_time", "dcm_error"
-                                      ///< or the error
-  std::optional<double> fall_time;    ///< s, episode time of the fall
-  double end_time = 0.0;              ///< s, episode time at which the episode ended
-  int steps_completed = 0;            ///< touchdowns
-  double max_dcm_error = 0.0;         ///< m, max |xi - xi_ref| in xy (what the DCM law sees)
-  double rms_dcm_error = 0.0;         ///< m, RMS of the same over the walk
-  double max_step_adjustment = 0.0;   ///< m, max |dp| after clamping
+  std::string reason;                ///< fall reason, "walk_completed", "settled", "max_time", "dcm_error"
+                                     ///< or the error
+  std::optional<double> fall_time;   ///< s, episode time of the fall
+  double end_time = 0.0;             ///< s, episode time at which the episode ended
+  int steps_completed = 0;           ///< touchdowns
+  double max_dcm_error = 0.0;        ///< m, max |xi - xi_ref| in xy (what the DCM law sees)
+  double rms_dcm_error = 0.0;        ///< m, RMS of the same over the walk
+  double max_step_adjustment = 0.0;  ///< m, max |dp| after clamping
   std::vector<TouchdownRecord> touchdowns;
   /// m, with a swing-foot disturbance: where the disturbed foot landed minus
   /// where it was sent, along the target's heading (< 0: short); none without

@@ -28,12 +28,12 @@ struct PhaseTime {
 
 /// A force on a link over a time window, as the impulse it delivers.
 struct Perturbation {
-  PhaseTime at;                                        ///< when it starts
-  double direction_deg = 180.0;  ///< deg, in the robot's heading frame: 0 forward, 90 left,
-                                 ///< 180 backward, 270 right
-  double impulse = 0.0;          ///< N s, > 0; the force is impulse / duration
-  double duration = 0.1;         ///< s, > 0
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();     ///< m, point of application, link frame
+  PhaseTime at;                                     ///< when it starts
+  double direction_deg = 180.0;                     ///< deg, in the robot's heading frame: 0 forward, 90 left,
+                                                    ///< 180 backward, 270 right
+  double impulse = 0.0;                             ///< N s, > 0; the force is impulse / duration
+  double duration = 0.1;                            ///< s, > 0
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< m, point of application, link frame
 };
 
 /// A push on the upper body (seed paper section VI).
@@ -51,27 +51,27 @@ struct SwingDisturbance {
 
 /// How an episode ends and how its outcome is judged.
 struct Termination {
-  double settle_time = 1.0;     ///< s after the walk (or after the last perturbation, when
-                                ///< walk_to_end is false) the robot must stand without falling
-  bool walk_to_end = true;      ///< judge only after the whole walk; false: judge settle_time
-                                ///< after the last perturbation (faster, but a robot that
-                                ///< stumbles on later can be judged recovered)
-  double dcm_error_bound = 0.05; ///< m, recovered only if |xi - xi_plan| (the plan as updated at
-                                 ///< touchdowns) stayed below this for hold_time before the end
-  double hold_time = 0.5;        ///< s
-  double max_time = 120.0;      ///< s of simulated time at most
+  double settle_time = 1.0;       ///< s after the walk (or after the last perturbation, when
+                                  ///< walk_to_end is false) the robot must stand without falling
+  bool walk_to_end = true;        ///< judge only after the whole walk; false: judge settle_time
+                                  ///< after the last perturbation (faster, but a robot that
+                                  ///< stumbles on later can be judged recovered)
+  double dcm_error_bound = 0.05;  ///< m, recovered only if |xi - xi_plan| (the plan as updated at
+                                  ///< touchdowns) stayed below this for hold_time before the end
+  double hold_time = 0.5;         ///< s
+  double max_time = 120.0;        ///< s of simulated time at most
 };
 
 struct EpisodeSpec {
   std::filesystem::path robot = "robots/toro";
-  control::GaitSpec gait;        ///< its step_width is replaced by `step_width` below
+  control::GaitSpec gait;            ///< its step_width is replaced by `step_width` below
   std::optional<double> step_width;  ///< m between the foot centres; default: the robot's stance
-  double t_ss = 0.5;             ///< s, single support
-  double t_ds = 0.1;             ///< s, double support
-  double swing_apex = 0.06;      ///< m, swing-foot lift
-  double stand_time = 1.5;       ///< s standing before the walk starts (the DCM reference
-                                 ///< leaves its rest point e^(-t/b) before the walk: 1.5 s
-                                 ///< start it within 0.1 mm of rest)
+  double t_ss = 0.5;                 ///< s, single support
+  double t_ds = 0.1;                 ///< s, double support
+  double swing_apex = 0.06;          ///< m, swing-foot lift
+  double stand_time = 1.5;           ///< s standing before the walk starts (the DCM reference
+                                     ///< leaves its rest point e^(-t/b) before the walk: 1.5 s
+                                     ///< start it within 0.1 mm of rest)
   control::Strategy strategy;
   std::optional<Push> push;
   std::optional<SwingDisturbance> swing_disturbance;

@@ -8,8 +8,8 @@
 
 namespace dcmstress::episode {
 
-inline const io::StrictTomlTable::Keys kGaitKeys = {"steps", "step_length", "step_lateral", "step_width",
-                                                    "turn_deg",  "t_ss",   "t_ds",          "swing_apex"};
+inline const io::StrictTomlTable::Keys kGaitKeys = {"steps",    "step_length", "step_lateral", "step_width",
+                                                    "turn_deg", "t_ss",        "t_ds",         "swing_apex"};
 inline const io::StrictTomlTable::Keys kTerminationKeys = {"settle_time", "walk_to_end", "dcm_error_bound", "hold_time",
                                                            "max_time"};
 

@@ -15,8 +15,8 @@ namespace dcmstress::episode {
 
 /// Episode-time instants of the spec, for plots and checks.
 struct EpisodeTimeline {
-  double walk_start = 0.0;  ///< s, episode time of walk time 0
-  double walk_end = 0.0;    ///< s, when the rest phase begins
+  double walk_start = 0.0;                               ///< s, episode time of walk time 0
+  double walk_end = 0.0;                                 ///< s, when the rest phase begins
   std::optional<std::pair<double, double>> push;         ///< s, window
   std::optional<std::pair<double, double>> disturbance;  ///< s, window
 };

@@ -15,7 +15,7 @@ namespace dcmstress::episode {
 
 /// One tick seen from outside, for time series.
 struct TickRecord {
-  double t = 0.0;                         ///< s, episode time
+  double t = 0.0;  ///< s, episode time
   const control::TickLog* control = nullptr;
   const sim::RobotState* state = nullptr;
   bool push_active = false;
@@ -32,6 +32,7 @@ class EpisodeObserver {
 /// Runs the episode. Never throws for what happens inside the episode (that is
 /// outcome `error`); throws dcmstress::InputError for a spec that cannot run
 /// (e.g. a push on an unknown link, a perturbation after the walk).
-EpisodeResult run_episode(const robot::RobotAssets& robot, const EpisodeSpec& spec, EpisodeObserver* observer = nullptr);
+EpisodeResult run_episode(const robot::RobotAssets& robot, const EpisodeSpec& spec,
+                          EpisodeObserver* observer = nullptr);
 
 }  // namespace dcmstress::episode

@@ -18,7 +18,7 @@ namespace dcmstress::executor {
 
 /// The rows of a journal's text after its header, and where they end.
 struct JournalRows {
-  std::vector<std::string> rows;  ///< complete rows, without their line breaks; row k is on line k + 2
+  std::vector<std::string> rows;    ///< complete rows, without their line breaks; row k is on line k + 2
   std::size_t complete_length = 0;  ///< characters of the text up to the end of the last complete row
 };
 

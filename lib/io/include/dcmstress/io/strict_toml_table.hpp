@@ -67,8 +67,8 @@ class StrictTomlTable {
  private:
   const toml::node& required(std::string_view key) const;
   [[noreturn]] void fail(std::string_view key, const toml::node* node, const std::string& what) const;
-  double checked_number(std::string_view key, const toml::node& node, double lower, double upper,
-                        std::string_view unit, bool open_lower) const;
+  double checked_number(std::string_view key, const toml::node& node, double lower, double upper, std::string_view unit,
+                        bool open_lower) const;
 
   const toml::table& table_;
   std::filesystem::path file_;

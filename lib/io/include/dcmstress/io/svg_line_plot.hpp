@@ -9,7 +9,6 @@
 
 namespace dcmstress::io {
 
-
 struct Series {
   std::string label;
   std::string color = "#1f77b4";
@@ -26,9 +25,9 @@ struct Figure {
   std::string title;
   std::string x_label;
   std::vector<Panel> panels;
-  std::vector<double> markers;                           ///< x of thin vertical lines
+  std::vector<double> markers;  ///< x of thin vertical lines
   std::string marker_label;
-  std::vector<std::pair<double, double>> windows;        ///< shaded x intervals
+  std::vector<std::pair<double, double>> windows;  ///< shaded x intervals
   std::string window_label;
 };
 

@@ -11,7 +11,7 @@ struct PolarSeries {
   std::string label;
   std::string color = "#1f77b4";
   bool dashed = false;
-  std::vector<double> angle_deg, radius;  ///< closed in angle order
+  std::vector<double> angle_deg, radius;    ///< closed in angle order
   std::vector<double> band_low, band_high;  ///< empty, or a band from low to high at each angle
   std::string band_label;
 };
@@ -21,8 +21,8 @@ struct PolarSeries {
 /// counter-clockwise (90 to the left: a top view of a robot facing up).
 struct PolarPlot {
   std::string title;
-  std::string radius_label;               ///< e.g. "impulse [N s]"
-  std::vector<std::string> compass;       ///< names at 0, 90, 180, 270 deg (or empty)
+  std::string radius_label;          ///< e.g. "impulse [N s]"
+  std::vector<std::string> compass;  ///< names at 0, 90, 180, 270 deg (or empty)
   std::vector<PolarSeries> series;
 };
 

@@ -46,7 +46,8 @@ struct MaxPushRunInfo {
 void write_max_push_manifest(const std::filesystem::path& out, const MaxPushSpec& spec, const MaxPushRunInfo& info);
 
 /// max_push.csv, max_push_summary.csv, report.md and max_push.svg from every search's row (by index).
-void write_max_push_results(const std::filesystem::path& out, const MaxPushSpec& spec, const std::vector<SearchRow>& rows);
+void write_max_push_results(const std::filesystem::path& out, const MaxPushSpec& spec,
+                            const std::vector<SearchRow>& rows);
 
 /// The Markdown tables of report.md (also printed by `dcmstress max-push`).
 std::string max_push_markdown(const MaxPushSpec& spec, const std::vector<SearchRow>& rows);

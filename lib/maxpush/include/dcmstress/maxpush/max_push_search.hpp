@@ -45,10 +45,10 @@ enum class Censoring {
 std::string_view to_string(Censoring censoring) noexcept;
 
 struct SearchResult {
-  double max_recovered = 0.0;       ///< N s; 0 when censored below
-  std::optional<double> min_fell;   ///< N s; none when censored above
+  double max_recovered = 0.0;      ///< N s; 0 when censored below
+  std::optional<double> min_fell;  ///< N s; none when censored above
   Censoring censoring = Censoring::None;
-  std::size_t episodes = 0;         ///< trials run
+  std::size_t episodes = 0;  ///< trials run
 };
 
 /// A trial: whether the robot recovers from a push of this impulse; nullopt

@@ -34,13 +34,13 @@ struct PushTiming {
 };
 
 struct MaxPushSpec {
-  campaign::CampaignSpec campaign;                  ///< its parameters: the push's step, phase, offset or fraction,
-                                          ///< direction_deg (a list), duration; no impulse
+  campaign::CampaignSpec campaign;  ///< its parameters: the push's step, phase, offset or fraction,
+                                    ///< direction_deg (a list), duration; no impulse
   ImpulseRange range;
-  std::vector<std::size_t> phase_steps;   ///< steps whose phases are sampled (default: the push's step)
+  std::vector<std::size_t> phase_steps;  ///< steps whose phases are sampled (default: the push's step)
   std::size_t ss_phases = 0, ds_phases = 0;
-  std::vector<double> directions;         ///< deg, heading frame, as given
-  std::vector<PushTiming> timings;        ///< the campaign's, then the sample's others
+  std::vector<double> directions;   ///< deg, heading frame, as given
+  std::vector<PushTiming> timings;  ///< the campaign's, then the sample's others
   /// Whether the summary's phase sample is more than the campaign's timing.
   bool samples_phases() const { return ss_phases + ds_phases > 0; }
 };

@@ -22,7 +22,6 @@ void set_base_pose(const Eigen::Isometry3d& X_W_base, Eigen::Ref<Eigen::VectorXd
 /// constant over dt (p += v dt, R = exp([w dt]x) R), joints q += qdot dt.
 /// q_out may alias q.
 void integrate(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q,
-               const Eigen::Ref<const Eigen::VectorXd>& v, double dt,
-               Eigen::Ref<Eigen::VectorXd> q_out);
+               const Eigen::Ref<const Eigen::VectorXd>& v, double dt, Eigen::Ref<Eigen::VectorXd> q_out);
 
 }  // namespace dcmstress::model

@@ -31,7 +31,6 @@ Vector6d frame_velocity(const Model& model, const Data& data, FrameId frame);
 /// angular velocity in W], so that [v; w] = J v. After forward_kinematics.
 /// Columns: base linear [I; 0], base angular [-[p - p_base]x; I], joint j on
 /// the path to the root [a_j x (p - o_j); a_j], every other joint 0.
-void frame_jacobian(const Model& model, const Data& data, FrameId frame,
-                    Eigen::Ref<Eigen::MatrixXd> J_W_frame);
+void frame_jacobian(const Model& model, const Data& data, FrameId frame, Eigen::Ref<Eigen::MatrixXd> J_W_frame);
 
 }  // namespace dcmstress::model

@@ -45,21 +45,21 @@ struct JointLimits {
 
 /// Mass properties of a rigid body, in its body frame.
 struct Inertia {
-  double mass = 0.0;                                      ///< kg
-  Eigen::Vector3d p_B_com = Eigen::Vector3d::Zero();      ///< m, centre of mass in the body frame
-  Eigen::Matrix3d I_com_B = Eigen::Matrix3d::Zero();      ///< kg m^2, about the CoM, body axes
+  double mass = 0.0;                                  ///< kg
+  Eigen::Vector3d p_B_com = Eigen::Vector3d::Zero();  ///< m, centre of mass in the body frame
+  Eigen::Matrix3d I_com_B = Eigen::Matrix3d::Zero();  ///< kg m^2, about the CoM, body axes
 };
 
 /// One rigid body of the tree. For every body except the base, its frame is
 /// its joint frame: X_parent_body(q_j) = X_parent_joint * Rot(axis_B, q_j).
 struct Body {
-  std::string name;                 ///< URDF name of the link that defines the body frame
-  std::string joint_name;           ///< URDF name of the moving joint (empty for the base)
-  BodyId parent = 0;                ///< parent body (the base is its own parent)
+  std::string name;        ///< URDF name of the link that defines the body frame
+  std::string joint_name;  ///< URDF name of the moving joint (empty for the base)
+  BodyId parent = 0;       ///< parent body (the base is its own parent)
   Eigen::Isometry3d X_parent_joint = Eigen::Isometry3d::Identity();  ///< joint frame in the parent body frame
-  Eigen::Vector3d axis_B = Eigen::Vector3d::UnitZ();  ///< unit joint axis, body (= joint) frame
-  Inertia inertia;                  ///< including merged fixed links
-  double subtree_mass = 0.0;        ///< kg, mass of this body and all its descendants
+  Eigen::Vector3d axis_B = Eigen::Vector3d::UnitZ();                 ///< unit joint axis, body (= joint) frame
+  Inertia inertia;                                                   ///< including merged fixed links
+  double subtree_mass = 0.0;                                         ///< kg, mass of this body and all its descendants
 };
 
 /// A named frame fixed to a body: every URDF link, plus the operational
@@ -84,8 +84,7 @@ class Model {
   /// Assembles a model from bodies already in the joint order (body 0 the
   /// base, parents before children) and its frames; computes the joint
   /// names and subtree masses. Used by the URDF loader.
-  Model(std::string name, std::vector<Body> bodies, std::vector<JointLimits> limits,
-        std::vector<Frame> frames);
+  Model(std::string name, std::vector<Body> bodies, std::vector<JointLimits> limits, std::vector<Frame> frames);
 
   const std::string& name() const { return name_; }
   /// Number of moving joints n.

@@ -10,9 +10,9 @@
 
 #include <Eigen/Core>
 
-#include "dcmstress/robot/robot_config.hpp"
 #include "dcmstress/control/controller_config.hpp"
 #include "dcmstress/model/model.hpp"
+#include "dcmstress/robot/robot_config.hpp"
 
 namespace urdf {
 class ModelInterface;

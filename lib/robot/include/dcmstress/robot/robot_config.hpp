@@ -21,9 +21,9 @@ namespace dcmstress::robot {
 /// One foot: its URDF link and its sole frame (origin at the foot centre on
 /// the sole, axes of the foot link).
 struct FootConfig {
-  std::string link;                                      ///< URDF link of the foot
-  Eigen::Vector3d sole_offset = Eigen::Vector3d::Zero(); ///< m, sole frame origin in the foot link frame
-  std::vector<Eigen::Vector2d> polygon;                  ///< m, real foot polygon in the sole frame, convex, counter-clockwise
+  std::string link;                                       ///< URDF link of the foot
+  Eigen::Vector3d sole_offset = Eigen::Vector3d::Zero();  ///< m, sole frame origin in the foot link frame
+  std::vector<Eigen::Vector2d> polygon;  ///< m, real foot polygon in the sole frame, convex, counter-clockwise
 };
 
 struct FeetConfig {
@@ -35,9 +35,9 @@ struct FeetConfig {
 };
 
 struct StanceConfig {
-  double knee_bend = 1.30;      ///< rad, knee angle of both legs in the nominal stance
-  double com_height = 0.87;     ///< m, dz: the constant CoM height of the DCM, above the ground
-  double step_width = 0.226;    ///< m, lateral distance of the foot centres
+  double knee_bend = 1.30;            ///< rad, knee angle of both legs in the nominal stance
+  double com_height = 0.87;           ///< m, dz: the constant CoM height of the DCM, above the ground
+  double step_width = 0.226;          ///< m, lateral distance of the foot centres
   std::string left_knee = "l_knee";   ///< URDF joint held at knee_bend
   std::string right_knee = "r_knee";  ///< URDF joint held at knee_bend
   /// rad, (URDF joint, position) of joints off the legs; the others off the legs are at zero

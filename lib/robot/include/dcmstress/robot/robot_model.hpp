@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 
-#include "dcmstress/robot/robot_config.hpp"
 #include "dcmstress/model/model.hpp"
 #include "dcmstress/model/stance.hpp"
+#include "dcmstress/robot/robot_config.hpp"
 
 namespace dcmstress::robot {
 

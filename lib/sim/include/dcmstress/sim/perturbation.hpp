@@ -3,8 +3,9 @@
 /// External forces on a link over a time window (pushes, swing-foot
 /// disturbances: the same mechanism on a different link).
 
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
 
 namespace dcmstress::sim {
 

@@ -2,15 +2,16 @@
 /// @file
 /// What the simulator senses for the controller after a step.
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace dcmstress::sim {
 
 /// Ground contact of one foot, averaged over the last step.
 struct FootContact {
-  bool in_contact = false;                               // a positive normal force at some contact point
-  int num_points = 0;  // contact points with a positive normal force in the step's last substep
+  bool in_contact = false;  // a positive normal force at some contact point
+  int num_points = 0;       // contact points with a positive normal force in the step's last substep
   Eigen::Vector3d f_W = Eigen::Vector3d::Zero();         // N; total force of the ground on the foot
   Eigen::Vector3d tau_W_foot = Eigen::Vector3d::Zero();  // Nm; its torque about the foot link origin, in W
   Eigen::Vector3d p_W_cop = Eigen::Vector3d::Zero();     // m; centre of pressure (normal forces); zero

@@ -2,10 +2,11 @@
 /// @file
 /// Plain configuration of the Bullet simulation (defaults in SI units).
 
-#include <Eigen/Core>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace dcmstress::sim {
 

@@ -3,13 +3,14 @@
 /// TORO (or any URDF tree of revolute joints on a floating base) in Bullet's
 /// Featherstone engine. Bullet stays behind this interface: only Eigen types.
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "dcmstress/sim/fall.hpp"
 #include "dcmstress/sim/perturbation.hpp"

@@ -194,8 +194,8 @@ inline CliResult run_shell(const std::string& command_line, std::chrono::millise
 /// Runs a shell command line and sends it `signal` (SIGINT, SIGKILL, ...) as
 /// soon as `ready` holds (polled every 20 ms; e.g. has_lines(journal, n));
 /// if the command ends first, nothing is sent. Returns what it did.
-inline CliResult run_shell_interrupted(const std::string& command_line, const std::function<bool()>& ready,
-                                       int signal, std::chrono::milliseconds timeout = kDefaultTimeout) {
+inline CliResult run_shell_interrupted(const std::string& command_line, const std::function<bool()>& ready, int signal,
+                                       std::chrono::milliseconds timeout = kDefaultTimeout) {
   return detail::run(command_line, timeout, &ready, signal);
 }
 

@@ -16,12 +16,12 @@
 
 #include <Eigen/Core>
 
-#include "dcmstress/robot/robot_assets.hpp"
-#include "dcmstress/robot/robot_config.hpp"
 #include "dcmstress/control/controller_config.hpp"
 #include "dcmstress/control/strategy.hpp"
 #include "dcmstress/model/model.hpp"
 #include "dcmstress/model/stance.hpp"
+#include "dcmstress/robot/robot_assets.hpp"
+#include "dcmstress/robot/robot_config.hpp"
 
 namespace dcmstress::test {
 
