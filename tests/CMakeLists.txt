@@ -4,6 +4,7 @@ target_link_libraries(dcmstress_catch_main PUBLIC Catch2::Catch2)
 # Shared test helpers (tests/support/CMakeLists.txt), before the tests that link them.
 add_subdirectory(support)
 
+add_subdirectory(io)
 add_subdirectory(dcm)
 add_subdirectory(model)
 add_subdirectory(sim)
