@@ -2,3 +2,6 @@
 foreach(unit line_journal output_folder shard task_pool)
   dcmstress_test(test_executor_${unit} SOURCES test_${unit}.cpp LIBS dcmstress::executor dcmstress::io)
 endforeach()
+foreach(unit manifest progress_line signal_watcher)
+  dcmstress_test(test_executor_${unit} SOURCES test_${unit}.cpp LIBS dcmstress::executor dcmstress::io LABELS unit)
+endforeach()
