@@ -222,10 +222,9 @@ TEST_CASE("a tolerance outside [0, 1] or a negative push tolerance is an InputEr
   CHECK(status_of(r, report) == 0);  // both bounds are allowed
 }
 
-// BUG: a --junit file in a missing folder throws std::runtime_error (".part:
-// write failed", exit status 1, an internal error) where check_command.hpp
-// promises an InputError for bad options.
-TEST_CASE("a --junit file in a missing folder is an InputError", "[check_command][!mayfail]") {
+// A --junit file in a missing folder is bad input (exit status 2), found
+// before anything is compared or written.
+TEST_CASE("a --junit file in a missing folder is an InputError", "[check_command]") {
   const Scratch s;
   s.write(s.results / "recovery.csv", kRecovery);
   s.write(s.baseline / "recovery.csv", kRecovery);

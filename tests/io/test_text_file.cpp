@@ -59,10 +59,9 @@ TEST_CASE("reading a missing file is an InputError that names it", "[text_file]"
   CHECK_THAT(input_error_message([&] { read_text_file(missing); }), Contains(missing.string()));
 }
 
-// BUG: read_text_file of a folder returns "" instead of throwing: std::ifstream
-// opens a directory on Linux and the failed read goes unnoticed, although the
-// header promises an InputError for a file that cannot be read.
-TEST_CASE("reading a folder is an InputError that names it", "[text_file][!mayfail]") {
+// std::ifstream opens a directory on Linux and the read fails unnoticed:
+// read_text_file checks for a folder first.
+TEST_CASE("reading a folder is an InputError that names it", "[text_file]") {
   const fs::path dir = fresh_folder("folder");
   CHECK_THAT(input_error_message([&] { read_text_file(dir); }), Contains(dir.string()));
 }
@@ -141,4 +140,11 @@ TEST_CASE("write_all appends to a file; a failed write names the file", "[text_f
   }
   ::close(read_only);
   CHECK(read_text_file(file) == "a,b\n1,2\n");
+}
+
+TEST_CASE("an atomic write whose rename fails throws and leaves no .part file", "[text_file]") {
+  const fs::path dir = fresh_folder("rename");
+  fs::create_directories(dir / "target" / "inside");
+  CHECK_THROWS(write_file_atomically(dir / "target", "text"));
+  CHECK(names_in(dir) == std::vector<std::string>{"target"});
 }

@@ -62,6 +62,11 @@ void check_command(const CheckRequest& r, std::ostream& report) {
   if (!(r.tolerance >= 0.0 && r.tolerance <= 1.0))
     throw InputError("--tolerance: must be in [0, 1] (a difference of recovery rates)");
   if (r.push_tolerance && !(*r.push_tolerance >= 0.0)) throw InputError("--push-tolerance: must be >= 0 (N s)");
+  if (!r.junit.empty()) {
+    const fs::path folder = fs::absolute(r.junit).parent_path();
+    if (!fs::is_directory(folder))
+      throw InputError("--junit " + r.junit + ": the folder " + folder.string() + " does not exist");
+  }
   const Baseline baseline = baseline_files(r.baseline);
   std::vector<CheckOutcome> rates, pushes;
   if (baseline.rates) {

@@ -13,6 +13,8 @@
 namespace dcmstress::io {
 
 std::string read_text_file(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw InputError(file.string() + ": is a folder, not a file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot open this file (missing or not readable)");
   std::ostringstream text;
@@ -27,7 +29,12 @@ void write_file_atomically(const std::filesystem::path& file, std::string_view t
     out << text;
     if (!out.flush()) throw std::runtime_error(tmp.string() + ": write failed");
   }
-  std::filesystem::rename(tmp, file);
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) {
+    std::filesystem::remove(tmp);
+    throw std::filesystem::filesystem_error("writing " + file.string(), tmp, file, ec);
+  }
 }
 
 void write_all(int fd, std::string_view text, const std::filesystem::path& file) {

@@ -10,11 +10,11 @@
 namespace dcmstress::io {
 
 /// The whole file.
-/// @throws dcmstress::InputError naming the file if it cannot be read.
+/// @throws dcmstress::InputError naming the file if it cannot be read or is a folder.
 std::string read_text_file(const std::filesystem::path& file);
 
 /// Writes `text` to `file` atomically: to a sibling `<file>.part`, then renamed over `file`.
-/// @throws std::runtime_error naming the file if the write fails.
+/// @throws std::runtime_error naming the file if the write or the rename fails (no .part is left then).
 void write_file_atomically(const std::filesystem::path& file, std::string_view text);
 
 /// Writes all of `text` to the open descriptor `fd` (retrying on EINTR and short writes).
