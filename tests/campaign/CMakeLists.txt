@@ -1,7 +1,18 @@
 # Tests of lib/campaign; one executable per unit (dcmstress_test in cmake/dcmstress_helpers.cmake).
-foreach(unit counter_random campaign_toml campaign_plan recovery_table)
+foreach(unit counter_random campaign_toml campaign_plan recovery_table episode_record campaign_spec
+        campaign_document)
   dcmstress_test(test_campaign_${unit} SOURCES test_${unit}.cpp LIBS dcmstress::campaign LABELS unit)
 endforeach()
+# Units that write files in tests/support's scratch folder (dcmstress::test_cli).
+foreach(unit episode_journal campaign_progress merge_command)
+  dcmstress_test(test_campaign_${unit} SOURCES test_${unit}.cpp LIBS dcmstress::campaign dcmstress::test_cli
+    LABELS unit)
+endforeach()
+dcmstress_test(test_campaign_campaign_output SOURCES test_campaign_output.cpp
+  LIBS dcmstress::campaign dcmstress::test_cli nlohmann_json::nlohmann_json LABELS unit)
+# TORO's assets for run_campaign_episode (an injected failure: no episode runs).
+dcmstress_test(test_campaign_campaign_runner SOURCES test_campaign_runner.cpp
+  LIBS dcmstress::campaign dcmstress::test_cli dcmstress::test_toro LABELS unit)
 # Runs the built CLI on small real campaigns.
 dcmstress_cli_test(test_campaign_cli_run SOURCES test_cli_run.cpp)
 # The same under mpirun, when this build has the MPI executor.

@@ -1,0 +1,145 @@
+// The journal of a campaign run: a new journal holds the header; appended
+// rows are read back as records on reopening; a torn last line is dropped;
+// another campaign's header, or a row that is not of this campaign, is
+// refused naming the file and line; read_journal reads without changing the
+// file.
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../input_error_message.hpp"
+#include "dcmstress/campaign/campaign_toml.hpp"
+#include "dcmstress/campaign/episode_journal.hpp"
+#include "dcmstress/campaign/episode_record.hpp"
+#include "dcmstress/input_error.hpp"
+#include "dcmstress/test/cli_runner.hpp"
+
+using Catch::Matchers::Contains;
+using namespace dcmstress::campaign;
+using dcmstress::episode::Outcome;
+using dcmstress::test::input_error_message;
+using dcmstress::test::read_file;
+using dcmstress::test::scratch_dir;
+namespace fs = std::filesystem;
+
+namespace {
+
+const CampaignSpec kSpec = parse_campaign_spec(
+    "strategies = [\"ankle\", \"ankle+stepping\"]\nseed = 1\n[push]\nstep = 3\ndirection_deg = [90, 180]\n"
+    "impulse = [10, 20]\n",
+    "c.toml");
+
+// Another campaign: a swing disturbance, so other columns.
+const CampaignSpec kOther = parse_campaign_spec(
+    "strategies = [\"ankle\"]\nseed = 1\n[swing_disturbance]\nstep = 3\noffset = 0.3\ndirection_deg = 180\n"
+    "impulse = [10, 20]\n",
+    "o.toml");
+
+const std::string kRow0 = "0,ankle,3,SS,0.05,90,10,0.1,recovered,walk_completed,,7.6,12,0.01,0.005,0,0.002,\n";
+const std::string kRow3 = "3,ankle+stepping,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,\n";
+const std::string kRow5 = "5,ankle+stepping,3,SS,0.05,180,10,0.1,error,injected failure (test hook),,0,0,0,0,0,0,\n";
+
+fs::path fresh_file(const std::string& name) {
+  const fs::path file = scratch_dir() / name;
+  fs::remove(file);
+  return file;
+}
+
+}  // namespace
+
+TEST_CASE("a new journal holds the header of episodes.csv", "[episode_journal]") {
+  const fs::path file = fresh_file("new.csv");
+  const EpisodeJournal journal(file, kSpec);
+  CHECK(journal.records().empty());
+  CHECK(read_file(file) == episodes_csv_header(kSpec));
+}
+
+TEST_CASE("appended rows are on disk at once and read back as records on reopening", "[episode_journal]") {
+  const fs::path file = fresh_file("rows.csv");
+  {
+    EpisodeJournal journal(file, kSpec);
+    journal.append(kRow3);
+    CHECK(read_file(file) == episodes_csv_header(kSpec) + kRow3);
+    journal.append(kRow0);
+    journal.append(kRow5);
+    REQUIRE(journal.records().size() == 3);
+    CHECK(journal.records()[0].index == 3);
+  }
+  CHECK(read_file(file) == episodes_csv_header(kSpec) + kRow3 + kRow0 + kRow5);
+  const EpisodeJournal reopened(file, kSpec);
+  REQUIRE(reopened.records().size() == 3);
+  CHECK(reopened.records()[0].index == 3);  // journal order, not index order
+  CHECK(reopened.records()[0].strategy == 1);
+  CHECK(reopened.records()[0].outcome == Outcome::Fell);
+  CHECK(reopened.records()[0].fall_time == 2.9);
+  CHECK(reopened.records()[1].index == 0);
+  CHECK(reopened.records()[1].values == std::vector<double>{3, 0, 0.05, 90, 10, 0.1});
+  CHECK(reopened.records()[2].reason == "injected failure (test hook)");
+  for (std::size_t k = 0; k < 3; ++k)
+    CHECK(episodes_csv_row(kSpec, reopened.records()[k]) == (k == 0 ? kRow3 : k == 1 ? kRow0 : kRow5));
+}
+
+TEST_CASE("a row that is not of this campaign is not appended", "[episode_journal]") {
+  const fs::path file = fresh_file("refused.csv");
+  EpisodeJournal journal(file, kSpec);
+  CHECK_THROWS_AS(journal.append("9,hip,3,SS,0.05,90,10,0.1,fell,x,,1,0,0,0,0,0,\n"), dcmstress::InputError);
+  CHECK_THROWS_AS(journal.append("9,ankle\n"), dcmstress::InputError);
+  CHECK(journal.records().empty());
+  CHECK(read_file(file) == episodes_csv_header(kSpec));
+}
+
+TEST_CASE("a torn last line is dropped on reopening and the journal goes on after it", "[episode_journal]") {
+  const fs::path file = fresh_file("torn.csv");
+  std::ofstream(file) << episodes_csv_header(kSpec) << kRow0 << "3,ankle+stepping,3,SS,0.0";
+  {
+    EpisodeJournal journal(file, kSpec);
+    REQUIRE(journal.records().size() == 1);
+    CHECK(journal.records()[0].index == 0);
+    CHECK(read_file(file) == episodes_csv_header(kSpec) + kRow0);
+    journal.append(kRow3);
+  }
+  CHECK(read_file(file) == episodes_csv_header(kSpec) + kRow0 + kRow3);
+}
+
+TEST_CASE("another campaign's header or a row not of this campaign is refused naming file and line",
+          "[episode_journal]") {
+  const fs::path other = fresh_file("other.csv");
+  std::ofstream(other) << episodes_csv_header(kOther);
+  CHECK(input_error_message([&] { const EpisodeJournal journal(other, kSpec); }) ==
+        other.string() + ":1: the header is not this campaign's (another campaign's journal?)");
+  CHECK(read_file(other) == episodes_csv_header(kOther));
+
+  const fs::path bad = fresh_file("bad-row.csv");
+  std::ofstream(bad) << episodes_csv_header(kSpec) << kRow0 << "3,hip,3,SS,0.05,90,20,0.1,fell,x,,1,0,0,0,0,0,\n";
+  CHECK(input_error_message([&] { const EpisodeJournal journal(bad, kSpec); }) ==
+        bad.string() + ":3: strategy 'hip' is not in the campaign");
+  const fs::path short_row = fresh_file("short-row.csv");
+  std::ofstream(short_row) << episodes_csv_header(kSpec) << "3,ankle,3\n" << kRow0;
+  CHECK(input_error_message([&] { const EpisodeJournal journal(short_row, kSpec); }) ==
+        short_row.string() + ":2: expected 18 columns, got 3");
+}
+
+TEST_CASE("read_journal reads the complete rows and leaves the file as it is", "[episode_journal]") {
+  const fs::path file = fresh_file("read.csv");
+  const std::string text = episodes_csv_header(kSpec) + kRow5 + kRow0 + "3,ankle+stepping,3,S";
+  std::ofstream(file) << text;
+  const std::vector<EpisodeRecord> records = read_journal(file, kSpec);
+  REQUIRE(records.size() == 2);
+  CHECK(records[0].index == 5);
+  CHECK(records[0].outcome == Outcome::Error);
+  CHECK(records[1].index == 0);
+  CHECK(read_file(file) == text);
+
+  const fs::path bad = fresh_file("read-bad.csv");
+  std::ofstream(bad) << episodes_csv_header(kSpec) << kRow0 << kRow3
+                     << "5,ankle,3,SS,0.05,180,10,0.1,lost,x,,1,0,0,0,0,0,\n";
+  CHECK(input_error_message([&] { read_journal(bad, kSpec); }) ==
+        bad.string() + ":4: outcome 'lost' (allowed: recovered, fell, error)");
+  CHECK_THAT(input_error_message([&] { read_journal(bad, kOther); }),
+             Contains(bad.string() + ":1: the header is not this campaign's"));
+  CHECK_THAT(input_error_message([&] { read_journal(scratch_dir() / "no-such-journal.csv", kSpec); }),
+             Contains("no-such-journal.csv"));
+}
