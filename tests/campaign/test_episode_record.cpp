@@ -227,10 +227,7 @@ TEST_CASE("make_record turns a non-finite metric into outcome error naming it", 
   CHECK(back.reason == "non-finite max_dcm_error");
 }
 
-// Bug: make_record takes the largest touchdown error with std::max(touchdown,
-// t.error()), which keeps the running value when t.error() is NaN, so a NaN
-// landing position gives max_touchdown_error 0 and the outcome stays as it was.
-TEST_CASE("make_record turns a NaN touchdown error into outcome error", "[episode_record][!mayfail]") {
+TEST_CASE("make_record turns a NaN touchdown error into outcome error", "[episode_record]") {
   EpisodeResult result;
   result.outcome = Outcome::Recovered;
   result.reason = "walk_completed";

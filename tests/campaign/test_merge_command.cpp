@@ -153,11 +153,7 @@ TEST_CASE("missing episodes are refused with the count and the first one missing
         "the folders hold 3 of the 4 episodes (first missing: 3); merge every shard, each run to its end");
 }
 
-// Bug: read_journal (and so merge) does not check a row's index against the
-// campaign: a row of episode 9 in a campaign of 4 episodes is taken, counts
-// towards the total, and so hides a missing episode (3 here); the merged
-// results then lack episode 3 and hold an episode 9 that the campaign has not.
-TEST_CASE("an episode index outside the campaign is refused", "[merge_command][!mayfail]") {
+TEST_CASE("an episode index outside the campaign is refused", "[merge_command]") {
   const fs::path a = shard_folder("range-a", {row(0), row(2)});
   const fs::path b = shard_folder("range-b", {row(1), "9,ankle+stepping,3,SS,0.05,180,20,0.1,fell,x,,1,0,0,0,0,0,\n"});
   const fs::path out = fresh_out("range-out");

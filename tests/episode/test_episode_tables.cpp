@@ -96,9 +96,6 @@ TEST_CASE("[termination] reads the keys present; ranges name the key", "[episode
   CHECK_THAT(error_of("walk_to_end = 1\n"), Contains("termination.walk_to_end: expected a boolean"));
 }
 
-// Bug: read_gait reads steps with number() and casts it to int, so
-// steps = 2.5 walks 2 steps instead of being refused, in episode and
-// campaign files alike.
-TEST_CASE("a number of steps that is not whole is refused", "[episode_tables][!mayfail]") {
+TEST_CASE("a number of steps that is not whole is refused", "[episode_tables]") {
   CHECK_THROWS_AS(gait("steps = 2.5\n"), dcmstress::InputError);
 }

@@ -157,9 +157,6 @@ TEST_CASE("SS and DS are the phases", "[episode_toml]") {
   CHECK(input_error_message([] { parse_support("", "here"); }) == "here: '' is not a phase (allowed: SS, DS)");
 }
 
-// Bug: read_perturbation reads the step with number() and casts it to an
-// index, so step = 2.5 is taken as step 2 (a campaign file refuses it:
-// "push.step: expected whole numbers").
-TEST_CASE("a step that is not a whole number is refused", "[episode_toml][!mayfail]") {
+TEST_CASE("a step that is not a whole number is refused", "[episode_toml]") {
   CHECK_THROWS_AS(parse("[push]\nstep = 2.5\ndirection_deg = 0\nimpulse = 5\n"), dcmstress::InputError);
 }

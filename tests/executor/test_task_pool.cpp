@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <mutex>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "dcmstress/executor/task_pool.hpp"
@@ -75,14 +77,26 @@ TEST_CASE("a raised stop flag starts no task; running ones finish", "[task_pool]
 }
 
 TEST_CASE("a task's exception stops the pool and is rethrown", "[task_pool]") {
-  TaskQueue queue(indices(1000));
-  std::atomic<int> ran{0};
-  CHECK_THROWS_WITH(run_task_pool(queue,
-                                  [&](std::size_t i) {
-                                    ++ran;
-                                    if (i == 10) throw std::runtime_error("disk full");
-                                  },
-                                  {2, nullptr}),
-                    "disk full");
-  CHECK(ran < 1000);
+  {
+    TaskQueue queue(indices(1000));
+    std::atomic<int> ran{0};
+    const Task task = [&](std::size_t i) {
+      ++ran;
+      if (i == 10) throw std::runtime_error("disk full");
+    };
+    CHECK_THROWS_WITH(run_task_pool(queue, task, {1, nullptr}), "disk full");
+    CHECK(ran == 11);
+  }
+  {
+    // Two threads, tasks of 1 ms: the other thread starts at most a few more after the failure.
+    TaskQueue queue(indices(1000));
+    std::atomic<int> ran{0};
+    const Task task = [&](std::size_t i) {
+      ++ran;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      if (i == 10) throw std::runtime_error("disk full");
+    };
+    CHECK_THROWS_WITH(run_task_pool(queue, task, {2, nullptr}), "disk full");
+    CHECK(ran < 50);
+  }
 }

@@ -45,8 +45,9 @@ polygon = [[0.1, 0.05], [-0.1, 0.05], [-0.1, -0.05]]
 joints = { knee = -0.5, hip = 1.0 }
 )";
 
-const StrictTomlTable::Keys kRootKeys{"x", "name", "push", "y"};
-const StrictTomlTable::Keys kPushKeys{"speed", "phase", "on", "v", "steps", "names", "polygon", "joints", "offset"};
+constexpr std::array<std::string_view, 4> kRootKeys{"x", "name", "push", "y"};
+constexpr std::array<std::string_view, 9> kPushKeys{"speed", "phase",   "on",     "v",     "steps",
+                                                    "names", "polygon", "joints", "offset"};
 
 }  // namespace
 

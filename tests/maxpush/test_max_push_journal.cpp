@@ -99,10 +99,7 @@ TEST_CASE("another header or a bad row is refused naming file and line", "[max_p
         prefix + "empty-outcome.csv:2: outcome '' (allowed: recovered, fell, error)");
 }
 
-// Bug: parse_row looks for the third comma from npos + 1, which wraps to 0,
-// so a row of two fields such as "1,12" finds the first comma again and is
-// refused as "outcome '1'" (its search index) instead of as not a row.
-TEST_CASE("a row of two fields is not a row of the journal", "[max_push_journal][!mayfail]") {
+TEST_CASE("a row of two fields is not a row of the journal", "[max_push_journal]") {
   CHECK(refusal("two-fields.csv", kHeader + "1,12\n") ==
         scratch_dir().string() + "/two-fields.csv:2: not a row of this max-push search's journal");
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dcmstress/campaign/campaign_plan.hpp"
 #include "dcmstress/control/strategy.hpp"
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/io/csv_fields.hpp"
@@ -48,7 +49,10 @@ EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<d
   r.rms_dcm_error = finite_or_flag(result.rms_dcm_error, r, "rms_dcm_error");
   r.max_step_adjustment = finite_or_flag(result.max_step_adjustment, r, "max_step_adjustment");
   double touchdown = 0.0;
-  for (const episode::TouchdownRecord& t : result.touchdowns) touchdown = std::max(touchdown, t.error());
+  for (const episode::TouchdownRecord& t : result.touchdowns) {
+    const double e = t.error();
+    if (std::isnan(e) || e > touchdown) touchdown = e;  // a NaN stays: no e > NaN
+  }
   r.max_touchdown_error = finite_or_flag(touchdown, r, "touchdown error");
   if (result.swing_touchdown_error_x)
     r.swing_touchdown_error_x = finite_or_flag(*result.swing_touchdown_error_x, r, "swing touchdown error");
@@ -106,6 +110,9 @@ EpisodeRecord parse_episodes_csv_row(const CampaignSpec& spec, std::string_view 
                      std::to_string(f.size()));
   EpisodeRecord r;
   r.index = parse_number<std::size_t>(f[0], where, "index");
+  if (r.index >= episode_count(spec))
+    throw InputError(where + ": episode " + std::to_string(r.index) + " is not of this campaign (it has " +
+                     std::to_string(episode_count(spec)) + " episodes)");
   const auto strategy = std::find_if(spec.strategies.begin(), spec.strategies.end(),
                                      [&](const control::Strategy& s) { return control::strategy_name(s) == f[1]; });
   if (strategy == spec.strategies.end())

@@ -11,7 +11,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 void read_gait(io::StrictTomlTable t, EpisodeSpec& spec) {
   control::GaitSpec& g = spec.gait;
-  if (t.has("steps")) g.steps = static_cast<int>(t.number("steps", 1, 1000, "steps"));
+  if (t.has("steps")) g.steps = static_cast<int>(t.whole_number("steps", 1, 1000, "steps"));
   if (t.has("step_length")) g.step_length = t.number("step_length", -0.5, 0.5, "m");
   if (t.has("step_lateral")) g.step_lateral = t.number("step_lateral", -0.3, 0.3, "m");
   if (t.has("step_width")) spec.step_width = t.number("step_width", 0.0, 1.0, "m", true);

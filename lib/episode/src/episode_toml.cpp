@@ -14,7 +14,7 @@ namespace {
 /// Timing, direction, magnitude and duration of a perturbation.
 Perturbation read_perturbation(StrictTomlTable& t, bool single_support_only) {
   Perturbation p;
-  p.at.step = static_cast<std::size_t>(t.number("step", 0, 10000, "(step index)"));
+  p.at.step = static_cast<std::size_t>(t.whole_number("step", 0, 10000, "(step index)"));
   p.at.support = single_support_only
                      ? dcm::Support::Single
                      : (t.has("phase") ? parse_support(t.string("phase"), t.where("phase")) : dcm::Support::Single);

@@ -40,6 +40,12 @@ std::string type_name(const toml::node& node) {
   }
 }
 
+std::string number_text(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
 std::string range_text(double lower, double upper, std::string_view unit, bool open_lower) {
   std::ostringstream out;
   out << (open_lower ? "(" : "[") << lower << ", " << upper << "] " << unit;
@@ -143,6 +149,12 @@ double StrictTomlTable::checked_number(std::string_view key, const toml::node& n
 double StrictTomlTable::number(std::string_view key, double lower, double upper, std::string_view unit,
                                bool open_lower) {
   return checked_number(key, required(key), lower, upper, unit, open_lower);
+}
+
+double StrictTomlTable::whole_number(std::string_view key, double lower, double upper, std::string_view unit) {
+  const double x = number(key, lower, upper, unit);
+  if (x != std::floor(x)) error(key, "expected a whole number, got " + number_text(x));
+  return x;
 }
 
 template <int N>

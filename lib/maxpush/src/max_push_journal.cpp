@@ -9,17 +9,15 @@ namespace dcmstress::maxpush {
 namespace {
 
 TrialRecord parse_row(std::string_view line, std::size_t searches, const std::string& where) {
-  const std::size_t a = line.find(','), b = line.find(',', a + 1), c = line.find(',', b + 1);
-  const auto search = io::parse_number<std::size_t>(line.substr(0, a));
-  const auto impulse =
-      c == std::string_view::npos ? std::nullopt : io::parse_number<double>(line.substr(a + 1, b - a - 1));
+  const std::vector<std::string_view> f = io::split_fields(line);
+  const auto search = io::parse_number<std::size_t>(f[0]);
+  const auto impulse = f.size() >= 4 ? io::parse_number<double>(f[1]) : std::nullopt;
   if (!search || *search >= searches || !impulse)
     throw InputError(where + ": not a row of this max-push search's journal");
-  const std::string_view outcome_text = line.substr(b + 1, c - b - 1);
-  const std::optional<episode::Outcome> outcome = episode::outcome_from_string(outcome_text);
-  if (!outcome)
-    throw InputError(where + ": outcome '" + std::string(outcome_text) + "' (allowed: recovered, fell, error)");
-  return TrialRecord{*search, *impulse, *outcome, std::string(line.substr(c + 1))};
+  const std::optional<episode::Outcome> outcome = episode::outcome_from_string(f[2]);
+  if (!outcome) throw InputError(where + ": outcome '" + std::string(f[2]) + "' (allowed: recovered, fell, error)");
+  const auto reason = static_cast<std::size_t>(f[3].data() - line.data());  // the rest of the row
+  return TrialRecord{*search, *impulse, *outcome, std::string(line.substr(reason))};
 }
 
 }  // namespace

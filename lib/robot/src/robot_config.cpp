@@ -1,6 +1,8 @@
 #include "dcmstress/robot/robot_config.hpp"
 
+#include <array>
 #include <numbers>
+#include <string_view>
 
 #include <toml++/toml.h>
 
@@ -67,7 +69,7 @@ RobotConfig parse_robot_config(const std::string& toml_text, const std::filesyst
 
   StrictTomlTable feet = root.table("feet", {"virtual_foot", "left", "right"});
   config.feet.virtual_foot = feet.vector<2>("virtual_foot", 0.0, 1.0, "m", true);
-  const StrictTomlTable::Keys foot_keys{"link", "sole_offset", "polygon"};
+  constexpr std::array<std::string_view, 3> foot_keys{"link", "sole_offset", "polygon"};
   config.feet.left = read_foot(feet.table("left", foot_keys));
   config.feet.right = read_foot(feet.table("right", foot_keys));
 

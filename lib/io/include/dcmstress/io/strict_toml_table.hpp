@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -22,11 +23,14 @@ toml::table parse_toml(const std::string& text, const std::filesystem::path& fil
 
 class StrictTomlTable {
  public:
-  using Keys = std::initializer_list<std::string_view>;
+  using Keys = std::span<const std::string_view>;
 
   /// `prefix` is the dotted path of `table` ("" for the root), `allowed` its keys.
   /// @throws InputError for the first key of `table` not in `allowed`.
   StrictTomlTable(const toml::table& table, std::filesystem::path file, std::string prefix, Keys allowed);
+  StrictTomlTable(const toml::table& table, std::filesystem::path file, std::string prefix,
+                  std::initializer_list<std::string_view> allowed)
+      : StrictTomlTable(table, std::move(file), std::move(prefix), Keys(allowed.begin(), allowed.size())) {}
 
   /// Whether the table has the key (for optional keys).
   bool has(std::string_view key) const { return table_.get(key) != nullptr; }
@@ -35,6 +39,11 @@ class StrictTomlTable {
 
   /// A required sub-table with its allowed keys.
   StrictTomlTable table(std::string_view key, Keys allowed);
+  StrictTomlTable table(std::string_view key, std::initializer_list<std::string_view> allowed) {
+    return table(key, Keys(allowed.begin(), allowed.size()));
+  }
+  /// A required number that is a whole number in [lower, upper] (a count or an index).
+  double whole_number(std::string_view key, double lower, double upper, std::string_view unit);
   /// A required string.
   std::string string(std::string_view key);
   /// A required boolean.
