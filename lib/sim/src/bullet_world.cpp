@@ -1,5 +1,7 @@
 #include "bullet_world.hpp"
 
+#include <mutex>
+
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
@@ -32,6 +34,19 @@ constexpr double kInertRadius = 1e-3;  // m
 constexpr double kShapeMargin = 0.002;        // m; boxes and cylinders keep their outer size
 constexpr double kGroundHalfSize = 100.0;     // m; the ground is a box with its top face at z = 0
 constexpr double kGroundHalfThickness = 0.5;  // m
+
+/// btDantzigSolver whose solves never overlap, in any world of the process:
+/// Bullet 3.24's btSolveDantzigLCP keeps its failure flag in the global
+/// `s_error` (docs/bullet.md, pitfall 15).
+class SerializedDantzigSolver final : public btDantzigSolver {
+ public:
+  bool solveMLCP(const btMatrixXu& A, const btVectorXu& b, btVectorXu& x, const btVectorXu& lo, const btVectorXu& hi,
+                 const btAlignedObjectArray<int>& limitDependency, int numIterations, bool useSparsity) override {
+    static std::mutex mutex;
+    const std::lock_guard lock(mutex);
+    return btDantzigSolver::solveMLCP(A, b, x, lo, hi, limitDependency, numIterations, useSparsity);
+  }
+};
 
 btCollisionShape* make_primitive(const CollisionPrimitive& p, std::vector<std::unique_ptr<btCollisionShape>>& shapes) {
   std::unique_ptr<btConvexInternalShape> shape;
@@ -96,7 +111,7 @@ std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const Si
   w->dispatcher = std::make_unique<btCollisionDispatcher>(w->collision_config.get());
   w->broadphase = std::make_unique<btDbvtBroadphase>();
   if (config.solver == ContactSolver::kMlcpDantzig) {
-    w->mlcp = std::make_unique<btDantzigSolver>();
+    w->mlcp = std::make_unique<SerializedDantzigSolver>();
     w->solver = std::make_unique<btMultiBodyMLCPConstraintSolver>(w->mlcp.get());
   } else {
     w->solver = std::make_unique<btMultiBodyConstraintSolver>();
