@@ -9,6 +9,7 @@
 #include "dcmstress/campaign/campaign_plan.hpp"
 #include "dcmstress/campaign/recovery_table.hpp"
 #include "dcmstress/control/strategy.hpp"
+#include "dcmstress/episode/episode_output.hpp"
 #include "dcmstress/executor/manifest.hpp"
 #include "dcmstress/io/csv_fields.hpp"
 #include "dcmstress/io/svg_heat_map.hpp"
@@ -91,14 +92,7 @@ std::string resolved_campaign_json(const CampaignSpec& spec) {
   j["samples"] = spec.samples;
   j["episodes"] = episode_count(spec);
   j["stand_time"] = b.stand_time;
-  j["gait"] = {{"steps", b.gait.steps},
-               {"step_length", b.gait.step_length},
-               {"step_lateral", b.gait.step_lateral},
-               {"step_width", b.step_width ? nlohmann::json(*b.step_width) : nlohmann::json("robot stance")},
-               {"turn_rad", b.gait.turn},
-               {"t_ss", b.t_ss},
-               {"t_ds", b.t_ds},
-               {"swing_apex", b.swing_apex}};
+  j["gait"] = episode::gait_json(b);
   j["termination"] = {{"settle_time", b.termination.settle_time},
                       {"walk_to_end", b.termination.walk_to_end},
                       {"dcm_error_bound", b.termination.dcm_error_bound},

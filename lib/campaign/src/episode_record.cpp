@@ -36,12 +36,8 @@ double finite_or_flag(double value, EpisodeRecord& record, const char* what) {
 
 EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<double> values,
                           const episode::EpisodeResult& result) {
-  EpisodeRecord r;
-  r.index = index;
-  r.strategy = strategy;
-  r.values = std::move(values);
+  EpisodeRecord r = error_record(index, strategy, std::move(values), result.reason);
   r.outcome = result.outcome;
-  r.reason = io::clean_field(result.reason);
   if (result.fall_time) r.fall_time = finite_or_flag(*result.fall_time, r, "fall_time");
   r.end_time = finite_or_flag(result.end_time, r, "end_time");
   r.steps_completed = result.steps_completed;

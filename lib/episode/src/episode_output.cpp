@@ -35,14 +35,19 @@ nlohmann::json summary_json(const EpisodeSpec& spec, const EpisodeResult& r) {
                                {"yaw_landed", td.yaw_landed}});
   }
   j["strategy"] = control::strategy_name(spec.strategy);
-  j["gait"] = {{"steps", spec.gait.steps},
-               {"step_length", spec.gait.step_length},
-               {"step_lateral", spec.gait.step_lateral},
-               {"step_width", spec.step_width ? nlohmann::json(*spec.step_width) : nlohmann::json("robot stance")},
-               {"turn_rad", spec.gait.turn},
-               {"t_ss", spec.t_ss},
-               {"t_ds", spec.t_ds}};
+  j["gait"] = gait_json(spec);
   return j;
+}
+
+nlohmann::json gait_json(const EpisodeSpec& spec) {
+  return {{"steps", spec.gait.steps},
+          {"step_length", spec.gait.step_length},
+          {"step_lateral", spec.gait.step_lateral},
+          {"step_width", spec.step_width ? nlohmann::json(*spec.step_width) : nlohmann::json("robot stance")},
+          {"turn_rad", spec.gait.turn},
+          {"t_ss", spec.t_ss},
+          {"t_ds", spec.t_ds},
+          {"swing_apex", spec.swing_apex}};
 }
 
 void write_episode_outputs(const std::filesystem::path& out, const EpisodeSpec& spec, const EpisodeResult& result,

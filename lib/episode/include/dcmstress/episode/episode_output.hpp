@@ -13,6 +13,10 @@
 
 namespace dcmstress::episode {
 
+/// The gait of a spec as summary.json and a campaign's campaign.json write it
+/// (steps, step_length, step_lateral, step_width, turn_rad, t_ss, t_ds, swing_apex).
+nlohmann::json gait_json(const EpisodeSpec& spec);
+
 /// summary.json: the outcome and the metrics of the episode.
 nlohmann::json summary_json(const EpisodeSpec& spec, const EpisodeResult& result);
 
