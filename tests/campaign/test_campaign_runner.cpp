@@ -31,16 +31,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// 2 strategies x 2 directions x 2 impulses: 8 episodes.
-// Parsed on first use, not during static initialization, which may come before
-// that of episode::kGaitKeys (an inline variable, initialized at run time).
-const CampaignSpec& spec() {
-  static const CampaignSpec s = parse_campaign_spec(
-      "strategies = [\"ankle\", \"ankle+stepping\"]\nseed = 1\n[gait]\nsteps = 3\n[push]\nstep = 1\n"
-      "direction_deg = [90, 180]\nimpulse = [10, 20]\n",
-      "c.toml");
-  return s;
-}
+// 2 strategies x 2 directions x 2 impulses: 8 episodes. Parsed during static
+// initialization on purpose: the [gait] keys are constant-initialized, so a
+// campaign with a [gait] table can be read before main.
+const CampaignSpec kSpec =
+    parse_campaign_spec("strategies = [\"ankle\", \"ankle+stepping\"]\nseed = 1\n[gait]\nsteps = 3\n[push]\nstep = 1\n"
+                        "direction_deg = [90, 180]\nimpulse = [10, 20]\n",
+                        "c.toml");
+const CampaignSpec& spec() { return kSpec; }
 
 std::string row(std::size_t index) {
   EpisodeRecord r;

@@ -32,8 +32,6 @@ namespace {
 // One strategy, one direction, two timings (the campaign's step 1 SS 0.05 s
 // and the sampled 0.25 s): searches 0 and 1. Bisection of [4, 36] to 8 N s:
 // 4, 36, then 20, then 12 or 28.
-// Parsed on first use, not during static initialization, which may come before
-// that of episode::kGaitKeys (an inline variable, initialized at run time).
 const MaxPushSpec& spec() {
   static const MaxPushSpec s = parse_max_push_spec(
       "stand_time = 0.5\nstrategies = [\"ankle\"]\n[gait]\nsteps = 3\n[push]\nstep = 1\ndirection_deg = 90\n"
