@@ -15,7 +15,8 @@ using dcmstress::test::run_cli;
 
 namespace {
 
-const std::vector<std::string> kCommands{"plan", "step-adjust", "robot", "episode", "run", "merge", "check", "max-push"};
+const std::vector<std::string> kCommands{"plan", "step-adjust", "robot", "episode",
+                                         "run",  "merge",       "check", "max-push"};
 
 }  // namespace
 

@@ -60,7 +60,10 @@ std::vector<PushRow> read_max_push_csv(const std::filesystem::path& file) {
     if (f.size() != columns->count)
       throw InputError(where + ": expected " + std::to_string(columns->count) + " columns");
     PushRow row;
-    for (const std::size_t c : columns->key) row.key += (row.key.empty() ? "" : ",") + std::string(f[c]);
+    for (const std::size_t c : columns->key) {
+      if (!row.key.empty()) row.key += ',';
+      row.key += f[c];
+    }
     row.max_recovered = field_number<double>(f[columns->max_recovered], where);
     row.tolerance = field_number<double>(f[columns->tolerance], where);
     rows.push_back(row);

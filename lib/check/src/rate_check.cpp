@@ -28,7 +28,10 @@ std::vector<RateRow> read_recovery_csv(const std::filesystem::path& file, std::s
     const std::vector<std::string_view> f = io::split_fields(lines[k]);
     if (f.size() != kColumns) throw InputError(where + ": expected " + std::to_string(kColumns) + " columns");
     RateRow r;
-    for (std::size_t c = 0; c < 5; ++c) r.key += (c ? "," : "") + std::string(f[c]);
+    for (std::size_t c = 0; c < 5; ++c) {
+      if (c) r.key += ',';
+      r.key += f[c];
+    }
     r.n = field_number<std::size_t>(f[5], where);
     r.recovered = field_number<std::size_t>(f[6], where);
     if (r.n) {
