@@ -36,7 +36,7 @@ TEST_CASE("robot info prints the model summary") {
   const auto run = run_cli("robot info robots/toro");
   CHECK(run.status == 0);
   CHECK_THAT(run.out, Contains("total mass    76.40 kg") && Contains("joints        27") &&
-                          Contains("CoM height 0.925") && Contains("0.190 m x 0.095 m") && Contains("l_ankle_pitch"));
+                          Contains("CoM height 0.947") && Contains("0.190 m x 0.095 m") && Contains("l_ankle_pitch"));
 }
 
 TEST_CASE("robot check accepts TORO") {
@@ -55,8 +55,8 @@ TEST_CASE("robot check rejects a malformed robot folder with exit status 2 and t
                                "link 'l_thigh': <inertial> mass 0 kg is not positive"},
                           Case{"toro.urdf", "iyy=\"", "iyy=\"-", "link 'pelvis': <inertial> inertia"},
                           Case{"robot.toml", "link = \"r_foot\"", "link = \"r_fot\"", "feet.right.link: the URDF"},
-                          Case{"robot.toml", "torso_kp", "torso_kpp",
-                               "controller.torso_kpp: unknown key (did you mean 'torso_kp'?"});
+                          Case{"robot.toml", "torso_frequency", "torso_frequencyy",
+                               "controller.torso_frequencyy: unknown key (did you mean 'torso_frequency'?"});
   CAPTURE(c.file, c.to);
   const auto run = run_cli("robot check " + broken_toro(c.file, c.from, c.to).string());
   CHECK(run.status == 2);

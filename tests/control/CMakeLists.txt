@@ -6,3 +6,5 @@ dcmstress_test(test_control_tick_allocation SOURCES test_tick_allocation.cpp
   LIBS dcmstress::control dcmstress::test_toro dcmstress::test_allocation_counter)
 dcmstress_test(test_control_reference_pipeline SOURCES test_reference_pipeline.cpp LIBS dcmstress::control)
 dcmstress_test(test_control_contact_schedule SOURCES test_contact_schedule.cpp LIBS dcmstress::control)
+dcmstress_test(test_control_whole_body_controller SOURCES test_whole_body_controller.cpp
+  LIBS dcmstress::control dcmstress::test_toro)

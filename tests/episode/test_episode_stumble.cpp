@@ -1,7 +1,7 @@
 // Integration test (ctest label `sim`): stumble recovery (seed paper section
 // V). A backward force on the swing foot late in the right-stance single
 // support of step 3 (0.15 m steps at T_SS/T_DS = 0.5/0.1 s) holds the foot
-// back, so that it lands more than 8 cm short of its target. With the VRP
+// back, so that it lands more than 8 cm (13 cm) short of its target. With the VRP
 // waypoint following the swing-foot error the robot walks on; without it,
 // the DCM reference still assumes the planned footstep and the robot falls.
 // The ankle strategy alone, so that the footstep adjustment of the stepping
@@ -30,7 +30,7 @@ episode::EpisodeResult stumbled(bool stumble_recovery) {
   episode::SwingDisturbance disturbance;
   disturbance.force.at = {3, dcm::Support::Single, 0.35};  // the left foot swings to footstep 4
   disturbance.force.direction_deg = 180.0;
-  disturbance.force.impulse = 24.0;
+  disturbance.force.impulse = 28.0;
   disturbance.force.duration = 0.1;
   spec.swing_disturbance = disturbance;
   return episode::run_episode(test::toro(), spec);

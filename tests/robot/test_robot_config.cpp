@@ -60,8 +60,8 @@ TEST_CASE("TORO's robot folder loads into plain structs") {
   REQUIRE(config.feet.left.polygon.size() == 4);
   CHECK(config.feet.left.polygon[0].isApprox(Eigen::Vector2d(0.095, 0.0475)));
   CHECK(config.feet.virtual_foot.isApprox(Eigen::Vector2d(0.10, 0.06)));
-  CHECK(config.stance.knee_bend == Approx(1.00));
-  CHECK(config.stance.com_height == Approx(0.925));
+  CHECK(config.stance.knee_bend == Approx(0.85));
+  CHECK(config.stance.com_height == Approx(0.947));
   CHECK(config.stance.step_width == Approx(0.226));
   CHECK(config.stance.left_knee == "l_knee");
   CHECK(config.stance.posture == std::vector<std::pair<std::string, double>>{{"l_arm_j4", 0.3}, {"r_arm_j4", 0.3}});
@@ -91,7 +91,7 @@ TEST_CASE("TORO's model gets its sole frames and its nominal stance from robot.t
 TEST_CASE("robot.toml errors name the file, the line and the key") {
   const std::string file = (kToro / "robot.toml").string();
   SECTION("an unknown key, with the nearest valid one") {
-    const std::string text = toro_toml_with("knee_bend = 1.00", "knee_bnd = 1.00");
+    const std::string text = toro_toml_with("knee_bend = 0.85", "knee_bnd = 0.85");
     CHECK_THAT(parse_error(text),
                Contains(file + ":" + std::to_string(line_of(text, "knee_bnd")) + ": stance.knee_bnd") &&
                    Contains("unknown key") && Contains("did you mean 'knee_bend'"));
@@ -173,13 +173,13 @@ TEST_CASE("robot.toml names checked against the URDF are errors naming the key")
   }
   SECTION("a DCM height far from the stance's CoM height") {
     const RobotConfig config =
-        parse_robot_config(toro_toml_with("com_height = 0.925", "com_height = 0.99"), file, kToro);
+        parse_robot_config(toro_toml_with("com_height = 0.947", "com_height = 0.99"), file, kToro);
     const auto model = build_robot_model(config);
     CHECK_THAT(input_error_message([&] { robot_nominal_stance(model, config); }),
                Contains("[stance]") && Contains("com_height 0.99 m differs"));
   }
   SECTION("a stance outside the joint limits") {
-    const RobotConfig config = parse_robot_config(toro_toml_with("knee_bend = 1.00", "knee_bend = 0.1"), file, kToro);
+    const RobotConfig config = parse_robot_config(toro_toml_with("knee_bend = 0.85", "knee_bend = 0.1"), file, kToro);
     const auto model = build_robot_model(config);
     CHECK_THAT(input_error_message([&] { robot_nominal_stance(model, config); }),
                Contains("[stance]") && Contains("joint 'l_knee'") && Contains("outside its limits"));

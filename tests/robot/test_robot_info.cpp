@@ -25,8 +25,8 @@ TEST_CASE("robot info names TORO, its joints, feet and step limits", "[robot_inf
   CHECK_THAT(text, Contains("  URDF          robots/toro/toro.urdf\n"));
   CHECK_THAT(text, Contains("  total mass    76.40 kg\n"));
   CHECK_THAT(text, Contains("  joints        27 (q: 34, v: 33)\n"));
-  CHECK_THAT(text, Contains("nominal stance: knee bend 1.000 rad, step width 0.226 m,"));
-  CHECK_THAT(text, Contains("(DCM dz 0.925 m)"));
+  CHECK_THAT(text, Contains("nominal stance: knee bend 0.850 rad, step width 0.226 m,"));
+  CHECK_THAT(text, Contains("(DCM dz 0.947 m)"));
   CHECK_THAT(text, Contains("  feet          left l_foot 0.190 m x 0.095 m, right r_foot 0.190 m x 0.095 m; "
                             "virtual foot 0.100 m x 0.060 m\n"));
   CHECK_THAT(text, Contains("  step limits   +-0.200 m in x, +-0.150 m in y, at least 0.180 m between the feet\n"));

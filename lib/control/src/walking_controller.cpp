@@ -41,6 +41,7 @@ const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& 
                                                const std::array<double, 2>& normal_force) {
   model::update(model_, data_, q, v);
   model::mass_matrix(model_, data_);
+  model::nonlinear_effects(model_, data_);
   wbc_.measure(data_, frames_);
   const Eigen::Vector3d p_W_com = data_.p_W_com;
   const Eigen::Vector3d xi_W = p_W_com + b_ * model::com_velocity(model_, data_);

@@ -5,9 +5,10 @@
 #include <string>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "dcmstress/control/angles.hpp"
-#include "dcmstress/model/center_of_mass.hpp"
+#include "dcmstress/model/dynamics.hpp"
 #include "dcmstress/model/kinematics.hpp"
 
 namespace dcmstress::control {
@@ -20,6 +21,11 @@ model::FrameId require_frame(const model::Model& model, const std::string& name)
 }
 
 Eigen::Matrix3d yaw_matrix(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+
+/// Acceleration of a critically damped second-order error at natural frequency w.
+Eigen::Vector3d pd_acceleration(double w, const Eigen::Vector3d& e, const Eigen::Vector3d& edot) {
+  return w * w * e + 2.0 * w * edot;
+}
 
 }  // namespace
 
@@ -39,23 +45,30 @@ WholeBodyController::WholeBodyController(const model::Model& model, const Contro
       q_posture_(q_posture),
       posture_mask_(Eigen::VectorXd::Ones(model.n_joints())),
       effort_limit_(model.n_joints()),
-      J_(6, model.nv()),
+      J_sole_{Eigen::MatrixXd::Zero(6, model.nv()), Eigen::MatrixXd::Zero(6, model.nv())},
+      J_torso_(Eigen::MatrixXd::Zero(6, model.nv())),
+      u_(model.nv()),
+      B_(model.nv(), 6),
+      vdot_(Eigen::VectorXd::Zero(model.nv())),
+      tau_full_(model.nv()),
       tau_(model.n_joints()) {
   if (q_posture.size() != model.nq()) throw std::invalid_argument("controller: q_posture must have size nq");
   for (int foot = 0; foot < 2; ++foot) {
-    int first = model.n_joints(), last = -1;
+    int first = model.n_joints(), last = -1, size = 0;
     for (model::BodyId b = model.frames()[sole_[foot]].body; b != 0; b = model.bodies()[b].parent) {
       const int k = static_cast<int>(b) - 1;
       posture_mask_[k] = 0.0;
       first = std::min(first, k);
       last = std::max(last, k);
-      ++leg_size_[foot];
+      ++size;
     }
-    if (leg_size_[foot] == 0 || last - first + 1 != leg_size_[foot])
-      throw std::invalid_argument("controller: the joints of a leg must be contiguous in the joint order");
+    if (size != kLegJoints || last - first + 1 != size)
+      throw std::invalid_argument("controller: each leg must have 6 joints, contiguous in the joint order");
     leg_first_[foot] = first;
   }
-  qdd_leg_.resize(std::max(leg_size_[0], leg_size_[1]));
+  for (model::BodyId b = model.frames()[torso_].body; b != 0; b = model.bodies()[b].parent)
+    if (posture_mask_[static_cast<int>(b) - 1] == 0.0)
+      throw std::invalid_argument("controller: the torso frame must not hang on a leg");
   for (int k = 0; k < model.n_joints(); ++k) effort_limit_[k] = model.joint_limits()[k].effort;
 }
 
@@ -68,46 +81,74 @@ void WholeBodyController::measure(const model::Data& data, MeasuredFrames& frame
   frames.V_W_torso = model::frame_velocity(model_, data, torso_);
 }
 
-void WholeBodyController::add_contact_wrench(const model::Data& data, model::FrameId sole, const FootWrench& w) {
-  model::frame_jacobian(model_, data, sole, J_);
-  model::Vector6d wrench;
-  wrench << w.f_W, w.tau_W_sole;
-  tau_.noalias() -= J_.rightCols(model_.n_joints()).transpose() * wrench;
-}
-
-void WholeBodyController::add_swing_task(const model::Data& data, int foot, const MeasuredFrames& frames,
-                                         const SwingReference& ref) {
-  constexpr double kDamping = 1e-3;  // damped least squares, away from singular legs
-  const double kp = gains_.swing_frequency * gains_.swing_frequency, kd = 2.0 * gains_.swing_frequency;
-  const Eigen::Vector3d p = frames.X_W_sole[foot].translation();
-  const Eigen::Vector3d v = frames.V_W_sole[foot].head<3>();
-  const Eigen::Vector3d w = frames.V_W_sole[foot].tail<3>();
+model::Vector6d WholeBodyController::sole_acceleration(const model::Data& data, int foot, const MeasuredFrames& frames,
+                                                       const WholeBodyTask& task) const {
+  model::Vector6d a_W = -model::frame_acceleration(model_, data, sole_[foot]);  // minus Jdot v
+  if (!task.contacts.swing_task[foot]) return a_W;                              // a stance sole stays still
+  const SwingReference& ref = task.swing;
+  const double w = gains_.swing_frequency;
   const Eigen::Vector3d e_R = orientation_error(yaw_matrix(ref.yaw), frames.X_W_sole[foot].linear());
-  model::Vector6d a_W;
-  a_W.head<3>() = ref.a_W + kp * (ref.p_W - p) + kd * (ref.v_W - v);
-  a_W.tail<3>() = Eigen::Vector3d(0, 0, ref.yaw_acc) + kp * e_R + kd * (Eigen::Vector3d(0, 0, ref.yaw_rate) - w);
-
-  model::frame_jacobian(model_, data, sole_[foot], J_);
-  const int first = leg_first_[foot], size = leg_size_[foot];
-  const auto J_leg = J_.middleCols(6 + first, size);
-  model::Matrix6d A = J_leg * J_leg.transpose();
-  A.diagonal().array() += kDamping;
-  const model::Vector6d x = A.llt().solve(a_W);
-  auto qdd = qdd_leg_.head(size);
-  qdd.noalias() = J_leg.transpose() * x;
-  tau_.segment(first, size).noalias() += data.M.block(6 + first, 6 + first, size, size) * qdd;
+  a_W.head<3>() += ref.a_W + pd_acceleration(w, ref.p_W - frames.X_W_sole[foot].translation(),
+                                             ref.v_W - frames.V_W_sole[foot].head<3>());
+  a_W.tail<3>() += Eigen::Vector3d(0, 0, ref.yaw_acc) +
+                   pd_acceleration(w, e_R, Eigen::Vector3d(0, 0, ref.yaw_rate) - frames.V_W_sole[foot].tail<3>());
+  return a_W;
 }
 
+void WholeBodyController::solve_legs(const model::Data& data, const MeasuredFrames& frames, const WholeBodyTask& task) {
+  constexpr double kDamping = 1e-6;  // damped least squares, away from singular legs
+  B_.setZero();
+  B_.topRows<6>().setIdentity();
+  u_.head<6>().setZero();
+  for (int foot = 0; foot < 2; ++foot) {
+    model::frame_jacobian(model_, data, sole_[foot], J_sole_[foot]);
+    const int first = 6 + leg_first_[foot];
+    const LegMatrix J_leg = J_sole_[foot].middleCols<kLegJoints>(first);
+    model::Matrix6d A = J_leg * J_leg.transpose();
+    A.diagonal().array() += kDamping;
+    const Eigen::LLT<model::Matrix6d> llt(A);
+    // qdd_leg = J_leg^+ (a - J_base a_b): the sole equation of this leg.
+    u_.segment<kLegJoints>(first).noalias() =
+        J_leg.transpose() * llt.solve(sole_acceleration(data, foot, frames, task));
+    const model::Matrix6d J_base = J_sole_[foot].leftCols<6>();
+    B_.middleRows<kLegJoints>(first).noalias() = -J_leg.transpose() * llt.solve(J_base);
+  }
+}
+
+// Floating-base inverse dynamics M vdot + h = [0; tau] + sum J_sole^T w_foot
+// with the contact constraints of the stance soles (docs/controller.md).
 const Eigen::VectorXd& WholeBodyController::compute(const model::Data& data, const Eigen::VectorXd& q,
                                                     const Eigen::VectorXd& v, const MeasuredFrames& frames,
                                                     const WholeBodyTask& task) {
   const int n = model_.n_joints();
-  tau_ = data.g.tail(n);
 
-  // Torso orientation task: a moment about the CoM.
+  // 1. Joints off the legs: posture PD; legs: their sole equations.
+  const double wp = gains_.posture_frequency;
+  u_.tail(n) = posture_mask_.array() * (wp * wp * (q_posture_.tail(n) - q.tail(n)) - 2.0 * wp * v.tail(n)).array();
+  solve_legs(data, frames, task);
+
+  // Torso orientation: its angular acceleration, through the base's.
+  model::frame_jacobian(model_, data, torso_, J_torso_);
+  const double wt = gains_.torso_frequency;
   const Eigen::Vector3d e_R = orientation_error(yaw_matrix(task.heading), frames.X_W_torso.linear());
-  const Eigen::Vector3d M_W_com = gains_.torso_kp * e_R - gains_.torso_kd * frames.V_W_torso.tail<3>();
+  const Eigen::Vector3d alpha_W_base = pd_acceleration(wt, e_R, -frames.V_W_torso.tail<3>()) -
+                                       model::frame_acceleration(model_, data, torso_).tail<3>() -
+                                       J_torso_.bottomRows<3>().rightCols(n) * u_.tail(n);
 
+  // 2. The base's linear acceleration that gives the desired total force.
+  const auto M_base = data.M.topRows<6>();
+  MB_.noalias() = M_base * B_;
+  const model::Vector6d Mu_h = M_base * u_ + data.h.head<6>();
+  const Eigen::Matrix3d MB_lin = MB_.topLeftCorner<3, 3>();
+  const Eigen::Vector3d a_W_base =
+      MB_lin.partialPivLu().solve(task.F_W - Mu_h.head<3>() - MB_.topRightCorner<3, 3>() * alpha_W_base);
+  model::Vector6d a_b;
+  a_b << a_W_base, alpha_W_base;
+  const model::Vector6d W_required = Mu_h + MB_ * a_b;  // [force; moment about the base origin]
+  const Eigen::Vector3d p_W_base = data.X_W_body[0].translation();
+  const Eigen::Vector3d M_W_com = W_required.tail<3>() - (data.p_W_com - p_W_base).cross(task.F_W);
+
+  // 3. The wrenches the feet can supply.
   std::array<SupportFoot, 2> feet;
   for (int i = 0; i < 2; ++i) {
     feet[i].p_W_sole = frames.X_W_sole[i].translation();
@@ -116,14 +157,21 @@ const Eigen::VectorXd& WholeBodyController::compute(const model::Data& data, con
     feet[i].share_limit = task.contacts.share_limit[i];
   }
   wrenches_ = distribute_wrench(wrench_config_, task.F_W, M_W_com, data.p_W_com, feet);
-  for (int i = 0; i < 2; ++i) {
-    if (wrenches_.feet[i].share > 0.0) add_contact_wrench(data, sole_[i], wrenches_.feet[i]);
-    if (task.contacts.swing_task[i]) add_swing_task(data, i, frames, task.swing);
-  }
 
-  const double w = gains_.posture_frequency;
-  tau_.array() += posture_mask_.array() * data.M.diagonal().tail(n).array() *
-                  (w * w * (q_posture_.tail(n) - q.tail(n)) - 2.0 * w * v.tail(n)).array();
+  // 4. The acceleration those wrenches give, and the torques that go with it.
+  model::Vector6d W_contacts = model::Vector6d::Zero();
+  std::array<model::Vector6d, 2> w_foot;
+  for (int i = 0; i < 2; ++i) {
+    w_foot[i] << wrenches_.feet[i].f_W, wrenches_.feet[i].tau_W_sole;
+    W_contacts.noalias() += J_sole_[i].leftCols<6>().transpose() * w_foot[i];
+  }
+  a_b = MB_.partialPivLu().solve(W_contacts - Mu_h);
+  vdot_ = u_;
+  vdot_.noalias() += B_ * a_b;
+  tau_full_ = data.h;
+  tau_full_.noalias() += data.M * vdot_;
+  tau_ = tau_full_.tail(n);
+  for (int i = 0; i < 2; ++i) tau_.noalias() -= J_sole_[i].rightCols(n).transpose() * w_foot[i];
   tau_ = tau_.cwiseMax(-effort_limit_).cwiseMin(effort_limit_);
   return tau_;
 }

@@ -88,13 +88,12 @@ RobotConfig parse_robot_config(const std::string& toml_text, const std::filesyst
   config.step_limits.min_foot_distance = limits.number("min_foot_distance", 0.0, 2.0, "m");
 
   StrictTomlTable gains =
-      root.table("controller", {"torso_link", "k_xi", "swing_frequency", "torso_kp", "torso_kd", "posture_frequency"});
+      root.table("controller", {"torso_link", "k_xi", "swing_frequency", "torso_frequency", "posture_frequency"});
   config.torso_link = gains.string("torso_link");
   control::Gains& c = config.controller;
   c.k_xi.setConstant(gains.number("k_xi", 0.0, 20.0, "1/s", true));
   c.swing_frequency = gains.number("swing_frequency", 0.0, 200.0, "rad/s", true);
-  c.torso_kp = gains.number("torso_kp", 0.0, 1e4, "N m/rad", true);
-  c.torso_kd = gains.number("torso_kd", 0.0, 1e3, "N m s/rad");
+  c.torso_frequency = gains.number("torso_frequency", 0.0, 200.0, "rad/s", true);
   c.posture_frequency = gains.number("posture_frequency", 0.0, 200.0, "rad/s", true);
 
   StrictTomlTable sim = root.table("sim", {"foot_friction", "ground_friction", "foot_foot_collision",
