@@ -113,8 +113,9 @@ TEST_CASE("whole-body torques: inverse dynamics of the expected acceleration, ta
     if (single_support && i == swing) {
       const Eigen::Vector3d a_lin = task.swing.a_W + pd(ws, task.swing.p_W - frames.X_W_sole[i].translation(),
                                                         task.swing.v_W - frames.V_W_sole[i].head<3>());
-      const Eigen::Vector3d e_R = control::orientation_error(
-          Eigen::AngleAxisd(task.swing.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(), frames.X_W_sole[i].linear());
+      const Eigen::Vector3d e_R =
+          control::orientation_error(Eigen::AngleAxisd(task.swing.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+                                     frames.X_W_sole[i].linear());
       const Eigen::Vector3d a_ang = pd(ws, e_R, -frames.V_W_sole[i].tail<3>());
       CHECK((a.head<3>() - a_lin).norm() < 1e-3);
       CHECK((a.tail<3>() - a_ang).norm() < 1e-3);
@@ -122,8 +123,9 @@ TEST_CASE("whole-body torques: inverse dynamics of the expected acceleration, ta
       CHECK(a.norm() < 1e-3);
     }
   }
-  const Eigen::Vector3d e_torso = control::orientation_error(
-      Eigen::AngleAxisd(task.heading, Eigen::Vector3d::UnitZ()).toRotationMatrix(), frames.X_W_torso.linear());
+  const Eigen::Vector3d e_torso =
+      control::orientation_error(Eigen::AngleAxisd(task.heading, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+                                 frames.X_W_torso.linear());
   const Eigen::Vector3d alpha_torso = model::frame_acceleration(f.model, rnea, f.frame("torso")).tail<3>();
   // On one foot these random states ask for more moment than a 19 cm sole
   // gives (the CoP sits on the toe): the torso then yields, by design.
