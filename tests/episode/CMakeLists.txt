@@ -12,3 +12,12 @@ dcmstress_test(test_episode_episode_output SOURCES test_episode_output.cpp
 # TORO's assets for the footstep plan (no simulation).
 dcmstress_test(test_episode_episode_timeline SOURCES test_episode_timeline.cpp
   LIBS dcmstress::episode dcmstress::test_toro LABELS unit)
+# The gait envelope (label gaits): one executable, one ctest test per gait,
+# so that ctest -j runs them side by side.
+add_executable(test_episode_gait_envelope test_episode_gait_envelope.cpp)
+target_link_libraries(test_episode_gait_envelope PRIVATE dcmstress_catch_main dcmstress::episode dcmstress::test_toro)
+foreach(gait long longer backward fast lateral turning)
+  add_test(NAME test_episode_gait_${gait} COMMAND test_episode_gait_envelope "[${gait}]"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(test_episode_gait_${gait} PROPERTIES LABELS gaits)
+endforeach()

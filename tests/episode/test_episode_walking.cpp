@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "dcmstress/episode/run_episode.hpp"
-#include "episode_fixture.hpp"
+#include "walk_check.hpp"
 
 using dcmstress::episode::EpisodeObserver;
 using dcmstress::episode::EpisodeResult;
@@ -15,41 +15,11 @@ using dcmstress::episode::EpisodeSpec;
 using dcmstress::episode::Outcome;
 using dcmstress::episode::run_episode;
 using dcmstress::episode::TickRecord;
+using dcmstress::test::check_walk;
 using dcmstress::test::toro;
+using dcmstress::test::walk;
 
 namespace {
-
-EpisodeSpec walk(int steps, double length, double t_ss, double t_ds) {
-  EpisodeSpec spec;
-  spec.gait.steps = steps;
-  spec.gait.step_length = length;
-  spec.t_ss = t_ss;
-  spec.t_ds = t_ds;
-  return spec;
-}
-
-double max_touchdown_error(const EpisodeResult& r) {
-  double e = 0.0;
-  for (const auto& td : r.touchdowns) e = std::max(e, td.error());
-  return e;
-}
-
-double max_touchdown_yaw_error(const EpisodeResult& r) {
-  double e = 0.0;
-  for (const auto& td : r.touchdowns) e = std::max(e, td.yaw_error());
-  return e;
-}
-
-void check_walk(const EpisodeSpec& spec) {
-  const EpisodeResult r = run_episode(toro(), spec);
-  INFO("reason " << r.reason << ", rms " << r.rms_dcm_error << ", max touchdown error " << max_touchdown_error(r)
-                 << " m, " << max_touchdown_yaw_error(r) << " rad");
-  REQUIRE(r.outcome == Outcome::Recovered);
-  CHECK(r.steps_completed == spec.gait.steps + 1);
-  CHECK(max_touchdown_error(r) < 0.02);
-  CHECK(max_touchdown_yaw_error(r) < 0.05);
-  CHECK(r.rms_dcm_error < 0.015);
-}
 
 /// CoM positions at the first and the last tick of the standing phase.
 struct CoMDrift : EpisodeObserver {
