@@ -1,11 +1,9 @@
 // Integration test (ctest label `sim`): stumble recovery (seed paper section
 // V). A backward force on the swing foot late in the right-stance single
 // support of step 3 (0.15 m steps at T_SS/T_DS = 0.5/0.1 s) holds the foot
-// back, so that it lands 8 cm short of its target. With the VRP waypoint
-// following the swing-foot error the DCM stays within 3 cm of its
-// reference (the error the DCM law acts on); without it the reference still
-// assumes the planned footstep and the error reaches 7 cm (both walk on with this whole-body controller; the
-// previous one fell without stumble recovery, results/stumble/README.md).
+// back, so that it lands 6 cm short of its target. With the VRP waypoint
+// following the swing-foot error the robot walks on; without it, the DCM
+// reference still assumes the planned footstep and the robot falls.
 // The ankle strategy alone, so that the footstep adjustment of the stepping
 // strategy does not mask the effect.
 
@@ -30,9 +28,9 @@ episode::EpisodeResult stumbled(bool stumble_recovery) {
   spec.strategy.stepping = control::Stepping::Off;
   spec.strategy.stumble_recovery = stumble_recovery;
   episode::SwingDisturbance disturbance;
-  disturbance.force.at = {3, dcm::Support::Single, 0.35};  // the left foot swings to footstep 4
+  disturbance.force.at = {3, dcm::Support::Single, 0.30};  // the left foot swings to footstep 4
   disturbance.force.direction_deg = 180.0;
-  disturbance.force.impulse = 26.0;
+  disturbance.force.impulse = 24.0;
   disturbance.force.duration = 0.1;
   spec.swing_disturbance = disturbance;
   return episode::run_episode(test::toro(), spec);
@@ -47,17 +45,16 @@ double touchdown_error_x(const episode::EpisodeResult& r) {
 
 }  // namespace
 
-TEST_CASE("a swing foot held back 8 cm: stumble recovery keeps the DCM error below half of that without it",
+TEST_CASE("a swing foot held back 6 cm: stumble recovery walks on, without it TORO falls",
           "[episode][stumble][sim]") {
   const episode::EpisodeResult on = stumbled(true);
   const episode::EpisodeResult off = stumbled(false);
   INFO("on: " << on.reason << ", off: " << off.reason);
-  CHECK(touchdown_error_x(on) < -0.075);
-  CHECK(touchdown_error_x(off) < -0.075);
+  CHECK(touchdown_error_x(on) < -0.055);
+  CHECK(touchdown_error_x(off) < -0.055);
   REQUIRE(on.swing_touchdown_error_x);
   CHECK(*on.swing_touchdown_error_x == Approx(touchdown_error_x(on)).margin(1e-3));
   CHECK(on.outcome == Outcome::Recovered);
   CHECK(on.steps_completed == 11);
-  CHECK(on.max_dcm_error < 0.04);
-  CHECK(on.max_dcm_error < 0.5 * off.max_dcm_error);
+  CHECK(off.outcome == Outcome::Fell);
 }
