@@ -13,6 +13,7 @@ add_library(dcmstress_campaign STATIC
   src/episode_journal.cpp
   src/episode_record.cpp
   src/merge_command.cpp
+  src/parameter_toml.cpp
   src/recovery_table.cpp
   src/run_command.cpp
 )
