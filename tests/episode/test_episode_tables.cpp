@@ -99,3 +99,37 @@ TEST_CASE("[termination] reads the keys present; ranges name the key", "[episode
 TEST_CASE("a number of steps that is not whole is refused", "[episode_tables]") {
   CHECK_THROWS_AS(gait("steps = 2.5\n"), dcmstress::InputError);
 }
+
+TEST_CASE("the gait numbers a campaign may vary: their keys, ranges and setter; skipped when varying",
+          "[episode_tables]") {
+  REQUIRE(kGaitNumbers.size() == 5);
+  for (const GaitNumberKey& n : kGaitNumbers)
+    CHECK(std::find(kGaitKeys.begin(), kGaitKeys.end(), n.key) != kGaitKeys.end());
+  CHECK(kGaitNumbers[2].key == "turn_deg");
+  CHECK(kGaitNumbers[2].upper == 45.0);
+  EpisodeSpec s;
+  set_gait_number(s, GaitNumber::StepLength, -0.3);
+  set_gait_number(s, GaitNumber::StepLateral, 0.1);
+  set_gait_number(s, GaitNumber::TurnDeg, 30);
+  set_gait_number(s, GaitNumber::TSs, 0.7);
+  set_gait_number(s, GaitNumber::TDs, 0.2);
+  CHECK(s.gait.step_length == -0.3);
+  CHECK(s.gait.step_lateral == 0.1);
+  CHECK(s.gait.turn == Approx(std::numbers::pi / 6));
+  CHECK(s.t_ss == 0.7);
+  CHECK(s.t_ds == 0.2);
+
+  const toml::table document =
+      dcmstress::io::parse_toml("[gait]\nsteps = 3\nt_ss = [0.4, 0.5]\nt_ds = { start = 0.1, stop = 0.2, step = 0.1 }\n"
+                                "step_length = 0.2\n",
+                                "g.toml");
+  StrictTomlTable root(document, "g.toml", "", {"gait"});
+  EpisodeSpec skipped;
+  read_gait(root.table("gait", kGaitKeys), skipped, true);
+  CHECK(skipped.gait.steps == 3);
+  CHECK(skipped.gait.step_length == 0.2);
+  CHECK(skipped.t_ss == EpisodeSpec{}.t_ss);
+  CHECK(skipped.t_ds == EpisodeSpec{}.t_ds);
+  CHECK_THAT(input_error_message([&] { read_gait(root.table("gait", kGaitKeys), skipped); }),
+             Contains("g.toml:3: gait.t_ss: expected a number"));
+}

@@ -9,15 +9,25 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 }  // namespace
 
-void read_gait(io::StrictTomlTable t, EpisodeSpec& spec) {
-  control::GaitSpec& g = spec.gait;
-  if (t.has("steps")) g.steps = static_cast<int>(t.whole_number("steps", 1, 1000, "steps"));
-  if (t.has("step_length")) g.step_length = t.number("step_length", -0.5, 0.5, "m");
-  if (t.has("step_lateral")) g.step_lateral = t.number("step_lateral", -0.3, 0.3, "m");
+void set_gait_number(EpisodeSpec& spec, GaitNumber number, double value) noexcept {
+  switch (number) {
+    case GaitNumber::StepLength: spec.gait.step_length = value; break;
+    case GaitNumber::StepLateral: spec.gait.step_lateral = value; break;
+    case GaitNumber::TurnDeg: spec.gait.turn = kDeg * value; break;
+    case GaitNumber::TSs: spec.t_ss = value; break;
+    case GaitNumber::TDs: spec.t_ds = value; break;
+  }
+}
+
+void read_gait(io::StrictTomlTable t, EpisodeSpec& spec, bool skip_varying) {
+  if (t.has("steps")) spec.gait.steps = static_cast<int>(t.whole_number("steps", 1, 1000, "steps"));
+  for (const GaitNumberKey& n : kGaitNumbers) {
+    if (!t.has(n.key)) continue;
+    const toml::node_type type = t.type(n.key);
+    if (skip_varying && (type == toml::node_type::array || type == toml::node_type::table)) continue;
+    set_gait_number(spec, n.number, t.number(n.key, n.lower, n.upper, n.unit));
+  }
   if (t.has("step_width")) spec.step_width = t.number("step_width", 0.0, 1.0, "m", true);
-  if (t.has("turn_deg")) g.turn = kDeg * t.number("turn_deg", -45.0, 45.0, "deg");
-  if (t.has("t_ss")) spec.t_ss = t.number("t_ss", 0.1, 5.0, "s");
-  if (t.has("t_ds")) spec.t_ds = t.number("t_ds", 0.02, 5.0, "s");
   if (t.has("swing_apex")) spec.swing_apex = t.number("swing_apex", 0.0, 0.3, "m");
 }
 
