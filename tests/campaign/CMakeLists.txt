@@ -20,3 +20,6 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   dcmstress_cli_test(test_campaign_cli_mpi SOURCES test_cli_mpi.cpp)
   target_compile_definitions(test_campaign_cli_mpi PRIVATE MPIRUN="${MPIEXEC_EXECUTABLE}")
 endif()
+# Gait parameters of campaign files (their four forms, combinations, draws, columns, tables, walk-only campaigns).
+dcmstress_test(test_campaign_gait_parameters SOURCES test_gait_parameters.cpp
+  LIBS dcmstress::campaign nlohmann_json::nlohmann_json LABELS unit)

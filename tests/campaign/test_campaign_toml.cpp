@@ -93,6 +93,15 @@ TEST_CASE("bad campaign files name file, line, key and what is allowed", "[campa
   rejects(kHead + push + "phase = \"XS\"\n", "'XS' is not a phase (allowed: SS, DS)");
   rejects("strategies = [\"ankle\", \"hop\"]\nseed = 1\n" + push, "c.toml:1: strategies: 'hop' is not a strategy");
   rejects("strategies = [\"ankle\"]\n" + push, "seed: missing key");
-  rejects(kHead, "push: missing: a campaign needs a [push] or a [swing_disturbance] table");
   rejects(kHead + push + "offset = 0.1\nfraction = 0.2\n", "push.fraction: give one of offset [s] and fraction");
+}
+
+TEST_CASE("a campaign without [push] and [swing_disturbance] walks the gait, unbinned", "[campaign_toml]") {
+  const CampaignSpec spec = parse("[gait]\nsteps = 4\n");
+  CHECK_FALSE(spec.base.push);
+  CHECK_FALSE(spec.base.swing_disturbance);
+  CHECK(spec.parameters.empty());
+  CHECK(spec.base.gait.steps == 4);
+  CHECK(spec.x.parameter.empty());
+  CHECK(spec.y.parameter.empty());
 }

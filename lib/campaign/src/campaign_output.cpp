@@ -93,6 +93,9 @@ std::string resolved_campaign_json(const CampaignSpec& spec) {
   j["episodes"] = episode_count(spec);
   j["stand_time"] = b.stand_time;
   j["gait"] = episode::gait_json(b);
+  for (const Parameter& p : spec.parameters)  // a gait parameter is under "parameters" only
+    if (p.target == ParameterTarget::Gait)
+      j["gait"].erase(p.gait == episode::GaitNumber::TurnDeg ? "turn_rad" : p.name.substr(p.name.find('.') + 1));
   j["termination"] = {{"settle_time", b.termination.settle_time},
                       {"walk_to_end", b.termination.walk_to_end},
                       {"dcm_error_bound", b.termination.dcm_error_bound},

@@ -34,6 +34,7 @@ void apply(episode::Perturbation& p, ParameterTarget target, double value) {
     case ParameterTarget::DirectionDeg: p.direction_deg = value; break;
     case ParameterTarget::Impulse: p.impulse = value; break;
     case ParameterTarget::Duration: p.duration = value; break;
+    case ParameterTarget::Gait: break;  // episode::set_gait_number
   }
 }
 
@@ -75,6 +76,10 @@ episode::EpisodeSpec episode_spec(const CampaignSpec& spec, std::size_t strategy
   episode.strategy = spec.strategies.at(strategy);
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
     const Parameter& p = spec.parameters[k];
+    if (p.target == ParameterTarget::Gait) {
+      episode::set_gait_number(episode, p.gait, values[k]);
+      continue;
+    }
     episode::Perturbation& target = p.swing ? episode.swing_disturbance->force : episode.push->force;
     apply(target, p.target, values[k]);
   }
@@ -82,6 +87,7 @@ episode::EpisodeSpec episode_spec(const CampaignSpec& spec, std::size_t strategy
     const Parameter& p = spec.parameters[k];
     if (p.target != ParameterTarget::Fraction) continue;
     episode::Perturbation& target = p.swing ? episode.swing_disturbance->force : episode.push->force;
+    // the phase durations of this case: the gait parameters are set above
     target.at.offset = values[k] * (target.at.support == dcm::Support::Single ? episode.t_ss : episode.t_ds);
   }
   return episode;

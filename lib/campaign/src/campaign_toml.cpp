@@ -69,11 +69,33 @@ void read_perturbation(io::StrictTomlTable& t, bool swing, CampaignCommand comma
                                                  : ParameterSource{std::vector<double>{0.1}}));
 }
 
+/// The gait numbers given as a list, a grid or a distribution, as parameters
+/// gait.<key> in kGaitNumbers order (read_gait reads the others into the base
+/// episode). Max-push takes one gait: its results have no gait columns.
+std::vector<Parameter> read_gait_parameters(io::StrictTomlTable& gait, CampaignCommand command) {
+  std::vector<Parameter> out;
+  for (const episode::GaitNumberKey& n : episode::kGaitNumbers) {
+    const std::string key(n.key);
+    if (!gait.has(key) || !varies(gait, key)) continue;
+    if (command == CampaignCommand::MaxPush)
+      gait.error(key,
+                 "max-push takes one value here (a list, a grid or a distribution of the gait is for `dcmstress run`)");
+    Parameter p = make_parameter("gait", key.c_str(), ParameterTarget::Gait, false,
+                                 read_source(gait, key, Range{n.lower, n.upper, n.unit}));
+    p.gait = n.number;
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
 TableAxis read_axis(io::StrictTomlTable& t, const char* key, const char* edges_key, const std::string& fallback,
                     const std::vector<Parameter>& parameters) {
   TableAxis axis;
   axis.parameter = t.has(key) ? t.string(key) : fallback;
-  if (axis.parameter.empty()) return axis;
+  if (axis.parameter.empty()) {
+    if (t.has(edges_key)) t.error(edges_key, std::string("bin edges of no parameter: give ") + key);
+    return axis;
+  }
   if (axis.parameter == kSwingTouchdownErrorAxis) {
     axis.result = true;
     if (!t.has(edges_key)) t.error(key, axis.parameter + " is a result: give " + edges_key + " (bin edges, m)");
@@ -88,8 +110,10 @@ TableAxis read_axis(io::StrictTomlTable& t, const char* key, const char* edges_k
   if (p == parameters.end()) {
     std::string names;
     for (const Parameter& q : parameters) names += (names.empty() ? "" : ", ") + q.name;
-    names += std::string(", ") + kSwingTouchdownErrorAxis;
-    t.error(key, "'" + axis.parameter + "' is not a parameter of this campaign (allowed: " + names + ")");
+    names += std::string(names.empty() ? "" : ", ") + kSwingTouchdownErrorAxis;
+    const bool gait = axis.parameter.rfind("gait.", 0) == 0;
+    t.error(key, "'" + axis.parameter + "' is not a parameter of this campaign (allowed: " + names + ")" +
+                     (gait ? "; a gait key is a parameter when it is a list, a grid or a distribution" : ""));
   }
   if (t.has(edges_key)) {
     axis.edges = t.numbers(edges_key, 2, -1e6, 1e6, "");
@@ -170,12 +194,12 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
     spec.samples = static_cast<std::size_t>(samples);
   }
   if (root.has("stand_time")) base.stand_time = root.number("stand_time", 0.0, 60.0, "s");
+  std::vector<Parameter> gait_parameters;
   if (root.has("gait")) {
     io::StrictTomlTable gait = root.table("gait", episode::kGaitKeys);
-    episode::read_gait(gait, base);
+    episode::read_gait(gait, base, true);
+    gait_parameters = read_gait_parameters(gait, command);
   }
-  if (!root.has("push") && !root.has("swing_disturbance"))
-    root.error("push", "missing: a campaign needs a [push] or a [swing_disturbance] table");
   if (root.has("push")) {
     io::StrictTomlTable t = root.table("push", {"link", "point", "step", "phase", "offset", "fraction", "direction_deg",
                                                 "impulse", "duration"});
@@ -197,17 +221,22 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
     }
     read_perturbation(t, true, command, spec.parameters);
   }
+  for (Parameter& p : gait_parameters) spec.parameters.push_back(std::move(p));
   if (root.has("termination"))
     episode::read_termination(root.table("termination", episode::kTerminationKeys), base.termination);
 
-  const std::string prefix = base.push ? "push" : "swing";
+  // The default axes: the direction and the impulse of the push (of the swing
+  // disturbance if there is no push); a walk-only campaign: no binning.
+  const char* prefix = base.push ? "push." : base.swing_disturbance ? "swing." : nullptr;
+  const std::string x_default = prefix ? prefix + std::string("direction_deg") : std::string();
+  const std::string y_default = prefix ? prefix + std::string("impulse") : std::string();
   if (root.has("table")) {
     io::StrictTomlTable table = root.table("table", {"x", "y", "x_edges", "y_edges"});
-    spec.x = read_axis(table, "x", "x_edges", prefix + ".direction_deg", spec.parameters);
-    spec.y = read_axis(table, "y", "y_edges", prefix + ".impulse", spec.parameters);
-  } else if (!max_push) {  // max-push has no tables
-    spec.x.parameter = prefix + ".direction_deg";
-    spec.y.parameter = prefix + ".impulse";
+    spec.x = read_axis(table, "x", "x_edges", x_default, spec.parameters);
+    spec.y = read_axis(table, "y", "y_edges", y_default, spec.parameters);
+  } else if (!max_push && prefix) {  // max-push has no tables
+    spec.x.parameter = x_default;
+    spec.y.parameter = y_default;
     for (const TableAxis* axis : {&spec.x, &spec.y}) {
       const auto p = std::find_if(spec.parameters.begin(), spec.parameters.end(),
                                   [&](const Parameter& q) { return q.name == axis->parameter; });

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// A campaign: one base episode (robot, gait, termination), the strategies
-/// to compare, and for each perturbation parameter a fixed value, a list
-/// (grids are expanded to lists) or a distribution. campaign_toml.hpp reads
+/// to compare, and for each perturbation parameter, and each gait number
+/// given as a list, a grid or a distribution, a fixed value, a list (grids
+/// are expanded to lists) or a distribution. campaign_toml.hpp reads
 /// it from a file (schema: campaigns/campaign-example.toml); campaign_plan.hpp
 /// enumerates its episodes.
 
@@ -16,6 +17,7 @@
 
 #include "dcmstress/control/strategy.hpp"
 #include "dcmstress/episode/episode_spec.hpp"
+#include "dcmstress/episode/episode_tables.hpp"
 
 namespace dcmstress::campaign {
 
@@ -36,14 +38,15 @@ struct Normal {
 /// Values (one for a fixed value, a list, or an expanded grid), or a distribution.
 using ParameterSource = std::variant<std::vector<double>, Uniform, Normal>;
 
-/// What a perturbation parameter sets.
-enum class ParameterTarget { Step, Phase, Offset, Fraction, DirectionDeg, Impulse, Duration };
+/// What a parameter sets: a number of a perturbation, or of the gait (Gait).
+enum class ParameterTarget { Step, Phase, Offset, Fraction, DirectionDeg, Impulse, Duration, Gait };
 
-/// One sampled column of episodes.csv, e.g. "push.impulse".
+/// One sampled column of episodes.csv, e.g. "push.impulse" or "gait.t_ss".
 struct Parameter {
-  std::string name;  ///< "<perturbation>.<key>"
+  std::string name;  ///< "<perturbation>.<key>" or "gait.<key>"
   ParameterTarget target = ParameterTarget::Impulse;
-  bool swing = false;  ///< of the swing-foot disturbance, else of the push
+  bool swing = false;  ///< of the swing-foot disturbance, else of the push (target not Gait)
+  episode::GaitNumber gait = episode::GaitNumber::StepLength;  ///< the gait number (target Gait)
   ParameterSource source;
   std::vector<std::string> labels;  ///< for categorical values (phase: "SS", "DS"), indexed by value
 
@@ -69,11 +72,11 @@ struct TableAxis {
 
 struct CampaignSpec {
   episode::EpisodeSpec base;                  ///< robot, gait, termination; push and swing_disturbance
-                                              ///< when the campaign has them (values set per episode)
+                                              ///< when the campaign has them (parameters set per episode)
   std::vector<control::Strategy> strategies;  ///< compared on the same perturbations
   std::uint64_t seed = 1;
   std::size_t samples = 1;            ///< draws of the distributions per combination of the lists
-  std::vector<Parameter> parameters;  ///< in column order
+  std::vector<Parameter> parameters;  ///< in column order: the push's, the swing disturbance's, the gait's
   TableAxis x, y;
 };
 
