@@ -45,8 +45,7 @@ double touchdown_error_x(const episode::EpisodeResult& r) {
 
 }  // namespace
 
-TEST_CASE("a swing foot held back 6 cm: stumble recovery walks on, without it TORO falls",
-          "[episode][stumble][sim]") {
+TEST_CASE("a swing foot held back 6 cm: stumble recovery walks on, without it TORO falls", "[episode][stumble][sim]") {
   const episode::EpisodeResult on = stumbled(true);
   const episode::EpisodeResult off = stumbled(false);
   INFO("on: " << on.reason << ", off: " << off.reason);
