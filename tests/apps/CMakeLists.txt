@@ -9,3 +9,4 @@ dcmstress_test(test_apps_cmd_robot SOURCES test_cmd_robot.cpp LIBS dcmstress::te
 dcmstress_test(test_apps_cli_help SOURCES test_cli_help.cpp LIBS dcmstress::test_cli LABELS unit)
 dcmstress_test(test_apps_cli_episode SOURCES test_cli_episode.cpp
   LIBS dcmstress::test_cli nlohmann_json::nlohmann_json LABELS sim)
+dcmstress_test(test_apps_cli_input_limits SOURCES test_cli_input_limits.cpp LIBS dcmstress::test_cli LABELS unit)

@@ -2,15 +2,18 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
-#include <fstream>
 #include <numbers>
+#include <optional>
+#include <sstream>
 #include <string_view>
 #include <system_error>
 #include <vector>
 
 #include "dcmstress/input_error.hpp"
+#include "dcmstress/io/csv_fields.hpp"
+#include "dcmstress/io/input_limits.hpp"
+#include "dcmstress/io/text_file.hpp"
 
 namespace dcmstress::episode {
 
@@ -59,12 +62,11 @@ class LineError {
 };
 
 double parse_number(std::string_view cell, const char* column, const LineError& at) {
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
-  if (cell.empty() || ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(value)) {
+  const std::optional<double> value = io::parse_number<double>(cell);
+  if (!value || !std::isfinite(*value)) {
     at.fail(std::string("column ") + column + ": '" + std::string(cell) + "' is not a finite number");
   }
-  return value;
+  return *value;
 }
 
 dcm::Side parse_side(std::string_view cell, const LineError& at) {
@@ -148,10 +150,9 @@ dcm::FootstepPlan read_footstep_csv(const std::filesystem::path& file) {
   if (std::filesystem::is_directory(file, ec)) {
     throw InputError(file.string() + ": is a directory, not a footstep file");
   }
-  std::ifstream in(file);
-  if (!in) {
-    throw InputError(file.string() + ": cannot open the footstep file (missing or unreadable)");
-  }
+  const std::string text = io::read_text_file(file, io::kCsvLimits.max_bytes);
+  io::check_size_and_lines(text, file, io::kCsvLimits);
+  std::istringstream in(text);
   return parse_footstep_csv(in, file.string());
 }
 

@@ -8,6 +8,8 @@
 #include <utility>
 
 #include "dcmstress/input_error.hpp"
+#include "dcmstress/io/input_limits.hpp"
+#include "dcmstress/io/toml_nesting.hpp"
 
 namespace dcmstress::io {
 namespace {
@@ -55,6 +57,8 @@ std::string range_text(double lower, double upper, std::string_view unit, bool o
 }  // namespace
 
 toml::table parse_toml(const std::string& text, const std::filesystem::path& file) {
+  check_size_and_lines(text, file, kTomlLimits);
+  check_toml_nesting(text, file, kTomlLimits.max_depth);
   try {
     return toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {

@@ -20,7 +20,7 @@ RobotAssets load_robot_assets(const std::filesystem::path& robot_folder) {
   RobotConfig config = load_robot_config(robot_folder);
   model::Model model = build_robot_model(config);
   Eigen::VectorXd q_nominal = robot_nominal_stance(model, config);
-  std::shared_ptr<const urdf::ModelInterface> urdf = urdf::parseURDFFile(config.urdf.string());
+  std::shared_ptr<const urdf::ModelInterface> urdf = urdf::parseURDF(read_urdf(config));
   if (!urdf) throw InputError(config.urdf.string() + ": the simulator could not parse this URDF");
   return RobotAssets{std::move(config), std::move(urdf), std::move(model), std::move(q_nominal)};
 }

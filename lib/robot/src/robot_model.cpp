@@ -4,8 +4,12 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <system_error>
 
 #include "dcmstress/input_error.hpp"
+#include "dcmstress/io/input_limits.hpp"
+#include "dcmstress/io/text_file.hpp"
+#include "dcmstress/io/xml_outline.hpp"
 #include "dcmstress/model/center_of_mass.hpp"
 #include "dcmstress/model/data.hpp"
 #include "dcmstress/model/kinematics.hpp"
@@ -22,8 +26,17 @@ Eigen::Isometry3d sole_placement(const FootConfig& foot) {
 
 }  // namespace
 
+std::string read_urdf(const RobotConfig& config) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(config.urdf, ec))
+    throw InputError(config.file.string() + ": urdf: " + config.urdf.string() + ": no such URDF file");
+  std::string xml = io::read_text_file(config.urdf, io::kUrdfLimits.max_bytes);
+  io::check_xml_outline(xml, config.urdf, io::kUrdfLimits);
+  return xml;
+}
+
 model::Model build_robot_model(const RobotConfig& config) {
-  const model::Model urdf_model = model::build_model(config.urdf);
+  const model::Model urdf_model = model::build_model_from_xml(read_urdf(config), config.urdf.string());
   const auto check_link = [&](const FootConfig& foot, const char* key) {
     if (!urdf_model.find_frame(foot.link)) {
       throw InputError(config.file.string() + ": " + key + ": the URDF " + config.urdf.string() + " has no link '" +

@@ -18,7 +18,8 @@
 
 namespace dcmstress::io {
 
-/// Parses TOML text; a syntax error becomes an InputError "file:line: TOML syntax error: ...".
+/// Parses TOML text within kTomlLimits (size, line length, nesting depth: input_limits.hpp); a
+/// syntax error or a limit exceeded becomes an InputError "file:line: ...".
 toml::table parse_toml(const std::string& text, const std::filesystem::path& file);
 
 class StrictTomlTable {

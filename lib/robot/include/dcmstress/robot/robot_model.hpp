@@ -3,6 +3,7 @@
 /// The model and the nominal stance of a robot folder: its URDF plus the sole
 /// frames and stance of its robot.toml.
 
+#include <string>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -20,7 +21,14 @@ inline constexpr std::string_view kRightSoleFrame = "r_sole";
 /// m, largest allowed gap between stance.com_height and the CoM height of the nominal stance.
 inline constexpr double kComHeightTolerance = 0.02;
 
-/// The URDF's model with the frames l_sole and r_sole (feet.*.sole_offset,
+/// The text of the folder's URDF, read within io::kUrdfLimits (size, nesting
+/// depth, element count) and with its element structure checked
+/// (io/xml_outline.hpp), so that urdfdom's recursive parser never sees a file
+/// that could overflow its stack.
+/// @throws dcmstress::InputError "urdf:line: ..." naming the limit or the malformed tag.
+std::string read_urdf(const RobotConfig& config);
+
+/// The URDF's model (read_urdf) with the frames l_sole and r_sole (feet.*.sole_offset,
 /// axes of the foot link).
 /// @throws dcmstress::InputError naming robot.toml and feet.left.link,
 ///   feet.right.link or controller.torso_link when the URDF has no such link,
