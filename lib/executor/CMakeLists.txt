@@ -18,8 +18,7 @@ add_library(dcmstress::executor ALIAS dcmstress_executor)
 target_include_directories(dcmstress_executor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
 target_link_libraries(dcmstress_executor
-  PUBLIC dcmstress::common nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE dcmstress::io)
+  PUBLIC dcmstress::common dcmstress::io nlohmann_json::nlohmann_json Threads::Threads)
 
 # The MPI executor (mpi_run.hpp): the only code that sees MPI; without MPI,
 # mpi_run_unavailable.cpp tells the user this build has none.

@@ -1,10 +1,11 @@
 # lib/io: the text formats and plots of the upper layers, with no robotics:
 # input limits (size, lines, TOML and XML nesting), strict TOML tables, CSV
-# fields and round-trip decimals, whole files written atomically, SVG plots,
-# XML escaping. May use lib/common, toml++ and Eigen.
+# fields and round-trip decimals, whole files written atomically, the lock of
+# an output folder, SVG plots, XML escaping. May use lib/common, toml++ and Eigen.
 add_library(dcmstress_io STATIC
   src/csv_fields.cpp
   src/input_limits.cpp
+  src/output_lock.cpp
   src/strict_toml_table.cpp
   src/svg_heat_map.cpp
   src/svg_line_plot.cpp

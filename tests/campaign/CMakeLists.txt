@@ -15,6 +15,8 @@ dcmstress_test(test_campaign_campaign_runner SOURCES test_campaign_runner.cpp
   LIBS dcmstress::campaign dcmstress::test_cli dcmstress::test_toro LABELS unit)
 # Runs the built CLI on small real campaigns.
 dcmstress_cli_test(test_campaign_cli_run SOURCES test_cli_run.cpp)
+# Journals, locks and failed writes through the CLI.
+dcmstress_cli_test(test_campaign_cli_reliability SOURCES test_cli_reliability.cpp)
 # The same under mpirun, when this build has the MPI executor.
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   dcmstress_cli_test(test_campaign_cli_mpi SOURCES test_cli_mpi.cpp)

@@ -119,9 +119,9 @@ const executor::ResultFiles& result_files() {
   return files;
 }
 
-void prepare_output_folder(const fs::path& out, const CampaignSpec& spec, const fs::path& campaign_file,
-                           executor::ExistingResults mode) {
-  executor::prepare_output_folder(out, resolved_campaign_json(spec), campaign_file, mode, result_files());
+io::OutputLock prepare_output_folder(const fs::path& out, const CampaignSpec& spec, const fs::path& campaign_file,
+                                     executor::ExistingResults mode) {
+  return executor::prepare_output_folder(out, resolved_campaign_json(spec), campaign_file, mode, result_files());
 }
 
 void write_manifest(const fs::path& out, const CampaignSpec& spec, const RunInfo& info) {

@@ -47,8 +47,9 @@ void merge_command(const std::vector<fs::path>& inputs, const fs::path& out, boo
                      " episodes (first missing: " + std::to_string(missing) +
                      "); merge every shard, each run to its end");
   }
-  prepare_output_folder(out, spec, first / "campaign.toml",
-                        force ? executor::ExistingResults::Replace : executor::ExistingResults::Refuse);
+  const io::OutputLock lock =
+      prepare_output_folder(out, spec, first / "campaign.toml",
+                            force ? executor::ExistingResults::Replace : executor::ExistingResults::Refuse);
   std::vector<EpisodeRecord> all;
   {
     EpisodeJournal journal(out / "journal.csv", spec);

@@ -42,7 +42,7 @@ class CampaignRun final : public executor::MpiRunSteps {
   }
 
   executor::PendingTasks open_output(std::size_t ranks) override {
-    prepare_output_folder(request_.out, *spec_, request_.campaign_file, request_.existing);
+    lock_.emplace(prepare_output_folder(request_.out, *spec_, request_.campaign_file, request_.existing));
     journal_.emplace(request_.out / "journal.csv", *spec_);
     info_.ranks = ranks;
     info_.started = executor::utc_now();
@@ -82,6 +82,7 @@ class CampaignRun final : public executor::MpiRunSteps {
 
  private:
   const RunRequest& request_;
+  std::optional<io::OutputLock> lock_;  ///< first: released last
   RunInfo info_;
   std::optional<CampaignSpec> spec_;
   std::optional<robot::RobotAssets> robot_;

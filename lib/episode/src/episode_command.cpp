@@ -43,6 +43,7 @@ class Progress final : public EpisodeObserver {
 
 void episode_command(const EpisodeSpec& spec, const std::filesystem::path& out, bool quiet, std::ostream& report) {
   const robot::RobotAssets robot = robot::load_robot_assets(spec.robot);
+  const io::OutputLock lock = lock_episode_folder(out);
   EpisodeRecorder recorder;
   EpisodeResult result;
   {

@@ -1,8 +1,11 @@
 #include "dcmstress/episode/episode_output.hpp"
 
+#include <system_error>
+
 #include <nlohmann/json.hpp>
 
 #include "dcmstress/control/strategy.hpp"
+#include "dcmstress/input_error.hpp"
 #include "dcmstress/io/text_file.hpp"
 
 namespace dcmstress::episode {
@@ -48,6 +51,18 @@ nlohmann::json gait_json(const EpisodeSpec& spec) {
           {"t_ss", spec.t_ss},
           {"t_ds", spec.t_ds},
           {"swing_apex", spec.swing_apex}};
+}
+
+io::OutputLock lock_episode_folder(const std::filesystem::path& out) {
+  std::error_code ec;
+  if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec))
+    throw InputError("--out " + out.string() + ": exists and is not a folder");
+  io::OutputLock lock(out);
+  if (std::filesystem::exists(out / "campaign.json", ec))
+    throw InputError("--out " + out.string() +
+                     ": holds the results of a campaign (run, merge or max-push), whose summary.json an episode "
+                     "would overwrite; use another folder");
+  return lock;
 }
 
 void write_episode_outputs(const std::filesystem::path& out, const EpisodeSpec& spec, const EpisodeResult& result,

@@ -9,6 +9,17 @@ namespace dcmstress::executor {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// Whether the folder holds anything but its lock file.
+bool holds_entries(const fs::path& folder) {
+  for (const auto& entry : fs::directory_iterator(folder))
+    if (entry.path().filename() != io::OutputLock::kFileName) return true;
+  return false;
+}
+
+}  // namespace
+
 bool ResultFiles::contains(const fs::path& file) const {
   const std::string name = file.filename().string();
   if (std::find(names.begin(), names.end(), name) != names.end()) return true;
@@ -16,12 +27,13 @@ bool ResultFiles::contains(const fs::path& file) const {
                                                    [&](const std::string& p) { return name.starts_with(p); });
 }
 
-void prepare_output_folder(const fs::path& out, const std::string& identity, const fs::path& input_file,
-                           ExistingResults mode, const ResultFiles& files) {
+io::OutputLock prepare_output_folder(const fs::path& out, const std::string& identity, const fs::path& input_file,
+                                     ExistingResults mode, const ResultFiles& files) {
   const std::string input = io::read_text_file(input_file);
   if (fs::exists(out) && !fs::is_directory(out))
     throw InputError("--out " + out.string() + ": exists and is not a folder");
-  if (fs::exists(out) && !fs::is_empty(out)) {
+  io::OutputLock lock(out);
+  if (holds_entries(out)) {
     const fs::path identity_file = out / "campaign.json";
     const bool ours = fs::exists(identity_file);
     const bool same = ours && io::read_text_file(identity_file) == identity;
@@ -39,9 +51,9 @@ void prepare_output_folder(const fs::path& out, const std::string& identity, con
                        ": holds results of this campaign (--resume to continue them, --force to start over)");
     }
   }
-  fs::create_directories(out);
   io::write_file_atomically(out / "campaign.toml", input);
   io::write_file_atomically(out / "campaign.json", identity);
+  return lock;
 }
 
 }  // namespace dcmstress::executor

@@ -20,8 +20,9 @@ void max_push_command(const MaxPushRequest& request, std::ostream& out) {
   const robot::RobotAssets robot = robot::load_robot_assets(spec.campaign.base.robot);
   validate_max_push(spec, robot, request.campaign_file.string());
 
-  executor::prepare_output_folder(request.out, resolved_max_push_json(spec), request.campaign_file, request.existing,
-                                  campaign::result_files());
+  const io::OutputLock lock =
+      executor::prepare_output_folder(request.out, resolved_max_push_json(spec), request.campaign_file,
+                                      request.existing, campaign::result_files());
   MaxPushJournal journal(request.out / "max_push_journal.csv", search_count(spec));
   MaxPushRunInfo info;
   info.command = request.command_line;

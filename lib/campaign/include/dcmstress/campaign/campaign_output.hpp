@@ -32,11 +32,13 @@ std::string resolved_campaign_json(const CampaignSpec& spec);
 /// removes them all, whichever of these commands wrote the folder.
 const executor::ResultFiles& result_files();
 
-/// Creates `out` or checks it may be used (executor/output_folder.hpp);
-/// copies the campaign file to campaign.toml and writes campaign.json.
-/// @throws dcmstress::InputError if it holds results it may not touch.
-void prepare_output_folder(const std::filesystem::path& out, const CampaignSpec& spec,
-                           const std::filesystem::path& campaign_file, executor::ExistingResults mode);
+/// Creates and locks `out` or checks it may be used (executor/output_folder.hpp);
+/// writes campaign.json and copies the campaign file to campaign.toml. The
+/// caller holds the returned lock while it writes into `out`.
+/// @throws dcmstress::InputError if another process holds it or it holds results it may not touch.
+[[nodiscard]] io::OutputLock prepare_output_folder(const std::filesystem::path& out, const CampaignSpec& spec,
+                                                   const std::filesystem::path& campaign_file,
+                                                   executor::ExistingResults mode);
 
 struct RunInfo {
   std::string command;         ///< the command line

@@ -10,6 +10,7 @@
 #include "dcmstress/episode/episode_recorder.hpp"
 #include "dcmstress/episode/episode_result.hpp"
 #include "dcmstress/episode/episode_spec.hpp"
+#include "dcmstress/io/output_lock.hpp"
 
 namespace dcmstress::episode {
 
@@ -19,6 +20,12 @@ nlohmann::json gait_json(const EpisodeSpec& spec);
 
 /// summary.json: the outcome and the metrics of the episode.
 nlohmann::json summary_json(const EpisodeSpec& spec, const EpisodeResult& result);
+
+/// Locks `out` for an episode's outputs (io/output_lock.hpp), creating it.
+/// @throws dcmstress::InputError if `out` is a file, another process holds
+///   it, or it holds a campaign's results (campaign.json: those of `run`,
+///   `merge` or `max-push`, whose summary.json an episode would overwrite).
+[[nodiscard]] io::OutputLock lock_episode_folder(const std::filesystem::path& out);
 
 /// Writes timeseries.csv, summary.json and dcm.svg into `out` (created if
 /// needed); each file appears whole (written aside, then renamed).

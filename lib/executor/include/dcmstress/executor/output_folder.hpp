@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "dcmstress/io/output_lock.hpp"
+
 namespace dcmstress::executor {
 
 /// What to do with an output folder that already holds results.
@@ -28,11 +30,14 @@ struct ResultFiles {
   bool contains(const std::filesystem::path& file) const;
 };
 
-/// Creates `out` or checks it may be used as `mode` says; then copies
-/// `input_file` to campaign.toml and writes `identity` to campaign.json.
-/// @throws dcmstress::InputError naming --out if it holds results it may not
-///   touch, or is not a folder.
-void prepare_output_folder(const std::filesystem::path& out, const std::string& identity,
-                           const std::filesystem::path& input_file, ExistingResults mode, const ResultFiles& files);
+/// Creates `out` and locks it (OutputLock: the caller holds the lock for as
+/// long as it writes there), checks it may be used as `mode` says, then
+/// copies `input_file` to campaign.toml and writes `identity` to
+/// campaign.json. The lock file does not make a folder non-empty.
+/// @throws dcmstress::InputError naming --out if another process holds it,
+///   it holds results it may not touch, or is not a folder.
+[[nodiscard]] io::OutputLock prepare_output_folder(const std::filesystem::path& out, const std::string& identity,
+                                                   const std::filesystem::path& input_file, ExistingResults mode,
+                                                   const ResultFiles& files);
 
 }  // namespace dcmstress::executor
