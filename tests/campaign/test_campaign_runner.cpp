@@ -84,7 +84,7 @@ TEST_CASE("pending episodes are the shard's episodes the journal lacks, in index
   CHECK(all.report.ran == 0);
   CHECK(all.todo == std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7});
 
-  const EpisodeJournal some(journal_with("some.csv", {5, 0, 2, 5}), spec());  // 5 twice counts once
+  const EpisodeJournal some(journal_with("some.csv", {5, 0, 2}), spec());  // (an index twice is refused)
   const PendingTasks rest = pending_episodes(spec(), some, Shard{});
   CHECK(rest.report.total == 8);
   CHECK(rest.report.done == 3);

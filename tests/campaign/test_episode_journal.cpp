@@ -2,7 +2,10 @@
 // rows are read back as records on reopening; a torn last line is dropped;
 // another campaign's header, or a row that is not of this campaign, is
 // refused naming the file and line; read_journal reads without changing the
-// file.
+// file. A journal that parses is still refused, naming the line and leaving
+// the file as it is, for an index twice or outside the shard, a strategy or
+// parameter column other than the campaign's draws, a NaN, infinite or
+// negative metric.
 
 #include <catch2/catch.hpp>
 
@@ -142,4 +145,48 @@ TEST_CASE("read_journal reads the complete rows and leaves the file as it is", "
              Contains(bad.string() + ":1: the header is not this campaign's"));
   CHECK_THAT(input_error_message([&] { read_journal(scratch_dir() / "no-such-journal.csv", kSpec); }),
              Contains("no-such-journal.csv"));
+}
+
+TEST_CASE("a journal that parses but is not this campaign's run is refused naming the line, and left as it is",
+          "[episode_journal]") {
+  struct Case {
+    std::string rows, message;
+  };
+  // kRow0 is episode 0 (direction 90, impulse 10), kRow3 episode 3 (90, 20).
+  const Case c = GENERATE(
+      Case{kRow0 + kRow3 + kRow0, ":4: episode 0 is journalled twice (first at "},
+      Case{kRow0 + "3,ankle+stepping,3,SS,0.05,180,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,\n",
+           ":3: column push.direction_deg: 180 is not the campaign's 90 for episode 3; the journal was edited"},
+      Case{"3,ankle+stepping,3,SS,0.05,90,20,0.2,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,\n",
+           ":2: column push.duration: 0.2 is not the campaign's 0.1 for episode 3"},
+      Case{"3,ankle,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,\n",
+           ":2: column strategy: episode 3 is of strategy 'ankle+stepping', not 'ankle'"},
+      Case{"3,ankle+stepping,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,nan,0.1,0.2,0.04,\n",
+           ":2: column max_dcm_error: nan is not a finite value >= 0"},
+      Case{"3,ankle+stepping,3,SS,0.05,90,20,0.1,fell,pelvis_low,inf,2.9,3,0.3,0.1,0.2,0.04,\n",
+           ":2: column fall_time: inf is not a finite value >= 0"},
+      Case{"3,ankle+stepping,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,-0.1,0.2,0.04,\n",
+           ":2: column rms_dcm_error: -0.1 is not a finite value >= 0"},
+      Case{"3,ankle+stepping,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,-nan\n",
+           ":2: column swing_touchdown_error_x: "});
+  CAPTURE(c.rows);
+  const fs::path file = fresh_file("invalid.csv");
+  const std::string text = episodes_csv_header(kSpec) + c.rows + "5,ankle+st";  // a torn line, kept too
+  std::ofstream(file) << text;
+  CHECK_THAT(input_error_message([&] { const EpisodeJournal journal(file, kSpec); }),
+             Catch::Matchers::StartsWith(file.string() + c.message));
+  CHECK(read_file(file) == text);
+  CHECK_THAT(input_error_message([&] { read_journal(file, kSpec); }),
+             Catch::Matchers::StartsWith(file.string() + c.message));
+}
+
+TEST_CASE("a journal row of another shard is refused naming the line", "[episode_journal]") {
+  const fs::path file = fresh_file("shard.csv");
+  std::ofstream(file) << episodes_csv_header(kSpec) << kRow0 << kRow3;
+  CHECK_THAT(input_error_message([&] {
+               const EpisodeJournal journal(file, kSpec, dcmstress::executor::Shard{1, 2});
+             }),
+             Catch::Matchers::StartsWith(file.string() + ":2: episode 0 is not of shard 1/2"));
+  std::ofstream(file) << episodes_csv_header(kSpec) << kRow3 << kRow5;
+  CHECK(EpisodeJournal(file, kSpec, dcmstress::executor::Shard{1, 2}).records().size() == 2);
 }

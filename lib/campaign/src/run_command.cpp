@@ -43,7 +43,7 @@ class CampaignRun final : public executor::MpiRunSteps {
 
   executor::PendingTasks open_output(std::size_t ranks) override {
     lock_.emplace(prepare_output_folder(request_.out, *spec_, request_.campaign_file, request_.existing));
-    journal_.emplace(request_.out / "journal.csv", *spec_);
+    journal_.emplace(request_.out / "journal.csv", *spec_, request_.shard);
     info_.ranks = ranks;
     info_.started = executor::utc_now();
     write_manifest(request_.out, *spec_, info_);

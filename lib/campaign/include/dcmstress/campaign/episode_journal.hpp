@@ -13,16 +13,19 @@
 #include "dcmstress/campaign/campaign_spec.hpp"
 #include "dcmstress/campaign/episode_record.hpp"
 #include "dcmstress/executor/line_journal.hpp"
+#include "dcmstress/executor/shard.hpp"
 
 namespace dcmstress::campaign {
 
 class EpisodeJournal {
  public:
-  /// Opens `file` for appending, creating it with the header if missing, and
-  /// reads the records already in it.
+  /// Reads the records already in `file` and checks them (each row's index
+  /// of `shard` and seen once, its parameter columns the campaign's draws for
+  /// that index, its metrics finite), then opens it for appending, creating
+  /// it with the header if missing; nothing is changed in it before the checks pass.
   /// @throws dcmstress::InputError naming the file and line if it holds
   ///   another campaign's header or a row that is not one of this campaign's.
-  EpisodeJournal(std::filesystem::path file, const CampaignSpec& spec);
+  EpisodeJournal(std::filesystem::path file, const CampaignSpec& spec, const executor::Shard& shard = {});
 
   /// Appends a row written by episodes_csv_row (thread-safe) and keeps its
   /// record; on disk when this returns.
@@ -34,12 +37,19 @@ class EpisodeJournal {
 
  private:
   const CampaignSpec& spec_;
+  std::vector<EpisodeRecord> records_;  ///< before journal_: read and checked before it opens the file
   executor::LineJournal journal_;
   std::mutex mutex_;
-  std::vector<EpisodeRecord> records_;
 };
 
-/// The records of a journal file (merge): every complete row, read-only.
+/// The records of a journal's text (its complete rows), checked as by
+/// EpisodeJournal for `shard`; `file` names it in messages.
+/// @throws dcmstress::InputError naming the file and line.
+std::vector<EpisodeRecord> parse_journal(const std::string& text, const std::filesystem::path& file,
+                                         const CampaignSpec& spec, const executor::Shard& shard);
+
+/// The records of a journal file (merge): every complete row, read-only,
+/// checked as by EpisodeJournal (any index of the campaign).
 /// @throws dcmstress::InputError naming the file and line.
 std::vector<EpisodeRecord> read_journal(const std::filesystem::path& file, const CampaignSpec& spec);
 

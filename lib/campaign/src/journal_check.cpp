@@ -1,0 +1,60 @@
+#include "journal_check.hpp"
+
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "dcmstress/campaign/campaign_plan.hpp"
+#include "dcmstress/control/strategy.hpp"
+#include "dcmstress/input_error.hpp"
+#include "dcmstress/io/csv_fields.hpp"
+
+namespace dcmstress::campaign {
+namespace {
+
+constexpr std::string_view kFix =
+    "; the journal was edited or is of another run: delete this row (its episode runs again) or start over with "
+    "--force";
+
+void check_metric(double value, const char* column, const std::string& where) {
+  if (!std::isfinite(value) || value < 0.0)
+    throw InputError(where + ": column " + column + ": " + io::round_trip_text(value) + " is not a finite value >= 0" +
+                     std::string(kFix));
+}
+
+}  // namespace
+
+void JournalCheck::check(const EpisodeRecord& r, const std::string& where) {
+  if (!shard_.contains(r.index))
+    throw InputError(where + ": episode " + std::to_string(r.index) + " is not of shard " + shard_.text() +
+                     " (its episodes are those with index = " + std::to_string(shard_.index) + " mod " +
+                     std::to_string(shard_.count) + ")" + std::string(kFix));
+  const auto [first, inserted] = seen_.emplace(r.index, where);
+  if (!inserted)
+    throw InputError(where + ": episode " + std::to_string(r.index) + " is journalled twice (first at " +
+                     first->second + "); delete one of the rows, or start over with --force");
+  const std::size_t strategy = r.index % spec_.strategies.size();
+  if (r.strategy != strategy)
+    throw InputError(where + ": column strategy: episode " + std::to_string(r.index) + " is of strategy '" +
+                     control::strategy_name(spec_.strategies[strategy]) + "', not '" +
+                     control::strategy_name(spec_.strategies[r.strategy]) + "'" + std::string(kFix));
+  const std::vector<double> values = case_values(spec_, r.index / spec_.strategies.size());
+  for (std::size_t k = 0; k < spec_.parameters.size(); ++k) {
+    const Parameter& p = spec_.parameters[k];
+    if (p.format(r.values[k]) != p.format(values[k]))
+      throw InputError(where + ": column " + p.name + ": " + p.format(r.values[k]) + " is not the campaign's " +
+                       p.format(values[k]) + " for episode " + std::to_string(r.index) + std::string(kFix));
+  }
+  if (r.fall_time) check_metric(*r.fall_time, "fall_time", where);
+  check_metric(r.end_time, "end_time", where);
+  if (r.steps_completed < 0) check_metric(r.steps_completed, "steps_completed", where);
+  check_metric(r.max_dcm_error, "max_dcm_error", where);
+  check_metric(r.rms_dcm_error, "rms_dcm_error", where);
+  check_metric(r.max_step_adjustment, "max_step_adjustment", where);
+  check_metric(r.max_touchdown_error, "max_touchdown_error", where);
+  if (r.swing_touchdown_error_x && !std::isfinite(*r.swing_touchdown_error_x))
+    throw InputError(where + ": column swing_touchdown_error_x: " + io::round_trip_text(*r.swing_touchdown_error_x) +
+                     " is not finite" + std::string(kFix));
+}
+
+}  // namespace dcmstress::campaign
