@@ -1,5 +1,6 @@
 #include "csv_rows.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "dcmstress/io/input_limits.hpp"
@@ -14,6 +15,25 @@ std::vector<std::string> read_lines(const std::filesystem::path& file) {
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);
   return lines;
+}
+
+double field_in_range(std::string_view text, const std::string& where, std::string_view column, double lower,
+                      double upper) {
+  const std::optional<double> value = io::parse_number<double>(text);
+  if (!value || !std::isfinite(*value) || *value < lower || *value > upper) {
+    std::ostringstream what;
+    what << where << ": " << column << ": '" << text << "' is not a number in [" << lower << ", " << upper << "]";
+    throw InputError(what.str());
+  }
+  return *value;
+}
+
+void check_unique_key(std::map<std::string, std::size_t>& lines, const std::string& key, std::size_t line,
+                      const std::string& where) {
+  const auto [first, inserted] = lines.emplace(key, line);
+  if (!inserted)
+    throw InputError(where + ": the row " + key + " repeats the row on line " + std::to_string(first->second) +
+                     " (each bin or row once)");
 }
 
 }  // namespace dcmstress::check

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <map>
 
 #include "csv_rows.hpp"
 
 namespace dcmstress::check {
 namespace {
 
+constexpr double kMaxImpulse = 1e6;  // N s, finite
 constexpr std::array<std::string_view, 5> kKeyColumns{"strategy", "direction_deg", "step", "support", "offset"};
 
 /// The columns read from a max_push.csv, by position in its header.
@@ -54,6 +56,7 @@ std::vector<PushRow> read_max_push_csv(const std::filesystem::path& file) {
                      ":1: not a max_push.csv header (it needs the columns strategy, direction_deg, step, support, "
                      "offset, max_recovered and tolerance)");
   std::vector<PushRow> rows;
+  std::map<std::string, std::size_t> keys;
   for (std::size_t k = 1; k < lines.size(); ++k) {
     const std::string where = file.string() + ":" + std::to_string(k + 1);
     const std::vector<std::string_view> f = io::split_fields(lines[k]);
@@ -64,8 +67,9 @@ std::vector<PushRow> read_max_push_csv(const std::filesystem::path& file) {
       if (!row.key.empty()) row.key += ',';
       row.key += f[c];
     }
-    row.max_recovered = field_number<double>(f[columns->max_recovered], where);
-    row.tolerance = field_number<double>(f[columns->tolerance], where);
+    check_unique_key(keys, row.key, k + 1, where);
+    row.max_recovered = field_in_range(f[columns->max_recovered], where, "max_recovered", 0.0, kMaxImpulse);
+    row.tolerance = field_in_range(f[columns->tolerance], where, "tolerance", 0.0, kMaxImpulse);
     rows.push_back(row);
   }
   return rows;
