@@ -3,9 +3,15 @@
 // parameter column or a NaN metric is exit status 2 naming journal.csv and
 // the line, and changes no file; a second run into a folder a run is using
 // is exit status 2 naming the holder's pid, and the first finishes with one
-// row per episode; a run killed with -9 leaves no stuck lock.
+// row per episode; a run killed with -9 leaves no stuck lock; a write past a
+// file size limit (RLIMIT_FSIZE) or into a folder that cannot be written is
+// exit status 2 with the system's reason, leaves no .part file, and the run
+// can then be resumed to the same results.
 
 #include <catch2/catch.hpp>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <filesystem>
@@ -30,6 +36,14 @@ std::map<std::string, std::string> contents(const fs::path& folder) {
   for (const auto& entry : fs::directory_iterator(folder))
     files[entry.path().filename().string()] = read_file(entry.path());
   return files;
+}
+
+/// Whether a file has a name ending in .part.
+bool has_part_files(const fs::path& folder) {
+  if (!fs::exists(folder)) return false;
+  for (const auto& entry : fs::recursive_directory_iterator(folder))
+    if (entry.path().extension() == ".part") return true;
+  return false;
 }
 
 /// A campaign run to its end, once per test process.
@@ -101,4 +115,64 @@ TEST_CASE("a second run into a folder in use is refused naming the holder's pid"
   CHECK(fs::exists(killed / ".dcmstress.lock"));
   run_ok(file, killed, "-j 2 --resume");
   CHECK(count_lines(killed / "episodes.csv") == 19);
+}
+
+TEST_CASE("an episode refuses a folder holding a campaign, and a file as --out", "[cli][campaign]") {
+  const fs::path folder = scratch_dir() / "campaign-folder";
+  fs::remove_all(folder);
+  fs::copy(finished_run(), folder);
+  const auto before = contents(folder);
+  const auto r = run_cli("episode --out " + shell_quote(folder) + " -q");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("holds the results of a campaign"));
+  CHECK(contents(folder) == before);
+  const std::string file = write_file("not-a-folder", "x");
+  const auto f = run_cli("episode --out " + shell_quote(file) + " -q");
+  CHECK(f.status == 2);
+  CHECK_THAT(f.err, Contains("exists and is not a folder"));
+}
+
+TEST_CASE("a write past a file size limit is exit status 2 with the reason, no .part, and resumable",
+          "[cli][campaign]") {
+  // 1 KiB: campaign.json (1.1 kB) fails, the first file; 2 KiB: the journal of 18 episodes (3.3 kB) fails.
+  const std::string small = write_file("small.toml", kCampaign), longer = write_file("longer.toml", kLonger);
+  const fs::path longer_done = scratch_dir() / "longer-done";
+  run_ok(longer, longer_done, "-j 2");
+  struct Case {
+    std::string file, blocks;
+    fs::path reference;
+  };
+  for (const Case& c : {Case{small, "1", finished_run()}, Case{longer, "2", longer_done}}) {
+    CAPTURE(c.blocks);
+    const fs::path out = scratch_dir() / ("fsize-" + c.blocks);
+    const auto r = run_shell("ulimit -f " + c.blocks + "; " + cli_command(run_args(c.file, out)));
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Contains("File too large"));
+    CHECK_FALSE(has_part_files(out));
+    run_ok(c.file, out, "-j 2 --resume");
+    require_same_results(out, c.reference);
+  }
+}
+
+TEST_CASE("a folder that cannot be written is exit status 2 with the reason", "[cli][campaign]") {
+  const std::string file = write_file("small.toml", kCampaign);
+  const fs::path parent = scratch_dir() / "read-only";
+  fs::create_directories(parent);
+  ::chmod(parent.c_str(), 0555);
+  bool immutable = false;
+  if (::access(parent.c_str(), W_OK) == 0) {  // root: permissions do not hold, the immutable flag does
+    immutable = run_shell("chattr +i " + shell_quote(parent) + " 2>/dev/null").status == 0;
+    if (!immutable) {
+      WARN("cannot make a folder read-only here (root without chattr); skipped");
+      return;
+    }
+  }
+  const auto r = run_cli(run_args(file, parent / "out"));
+  const auto e = run_cli("episode --out " + shell_quote(parent / "episode") + " -q");
+  if (immutable) run_shell("chattr -i " + shell_quote(parent));
+  ::chmod(parent.c_str(), 0755);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("Permission denied") || Contains("Operation not permitted"));
+  CHECK(e.status == 2);
+  CHECK_FALSE(has_part_files(parent));
 }

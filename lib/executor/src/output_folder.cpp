@@ -51,8 +51,8 @@ io::OutputLock prepare_output_folder(const fs::path& out, const std::string& ide
                        ": holds results of this campaign (--resume to continue them, --force to start over)");
     }
   }
-  io::write_file_atomically(out / "campaign.toml", input);
   io::write_file_atomically(out / "campaign.json", identity);
+  io::write_file_atomically(out / "campaign.toml", input);
   return lock;
 }
 

@@ -5,9 +5,6 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <sstream>
-#include <stdexcept>
 #include <system_error>
 
 #include "dcmstress/input_error.hpp"
@@ -42,16 +39,45 @@ std::string read_text_file(const std::filesystem::path& file, std::size_t max_by
 
 void write_file_atomically(const std::filesystem::path& file, std::string_view text) {
   const std::filesystem::path tmp = file.string() + ".part";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.flush()) throw std::runtime_error(tmp.string() + ": write failed");
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::system_error(errno, std::generic_category(), "writing " + file.string());
+  try {
+    write_all(fd, text, file);
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw std::filesystem::filesystem_error("writing " + file.string(), tmp, file, ec);
+  if (::close(fd) != 0) {
+    const int error = errno;
+    ::unlink(tmp.c_str());
+    throw std::system_error(error, std::generic_category(), "writing " + file.string());
+  }
+  if (::rename(tmp.c_str(), file.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(tmp.c_str());
+    throw std::system_error(error, std::generic_category(), "writing " + file.string());
+  }
+}
+
+bool user_can_fix(const std::error_code& error) {
+  if (error.category() != std::generic_category() && error.category() != std::system_category()) return false;
+  switch (error.value()) {
+    case EACCES:
+    case EPERM:
+    case EROFS:
+    case ENOSPC:
+    case EDQUOT:
+    case EFBIG:
+    case ENOTDIR:
+    case EISDIR:
+    case EEXIST:
+    case ENOENT:
+    case ENAMETOOLONG:
+    case ELOOP:
+    case EMFILE:
+    case ENFILE: return true;
+    default: return false;
   }
 }
 

@@ -32,8 +32,9 @@ struct ResultFiles {
 
 /// Creates `out` and locks it (OutputLock: the caller holds the lock for as
 /// long as it writes there), checks it may be used as `mode` says, then
-/// copies `input_file` to campaign.toml and writes `identity` to
-/// campaign.json. The lock file does not make a folder non-empty.
+/// writes `identity` to campaign.json and copies `input_file` to
+/// campaign.toml, in that order, so that a run that fails while writing them
+/// can be resumed. The lock file does not make a folder non-empty.
 /// @throws dcmstress::InputError naming --out if another process holds it,
 ///   it holds results it may not touch, or is not a folder.
 [[nodiscard]] io::OutputLock prepare_output_folder(const std::filesystem::path& out, const std::string& identity,

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <system_error>
 
 namespace dcmstress::io {
 
@@ -19,8 +20,15 @@ inline constexpr std::size_t kMaxTextFileBytes = std::size_t{1} << 30;
 std::string read_text_file(const std::filesystem::path& file, std::size_t max_bytes = kMaxTextFileBytes);
 
 /// Writes `text` to `file` atomically: to a sibling `<file>.part`, then renamed over `file`.
-/// @throws std::runtime_error naming the file if the write or the rename fails (no .part is left then).
+/// @throws std::system_error "writing FILE: <the system's reason>" if the
+///   write or the rename fails; no .part is left then.
 void write_file_atomically(const std::filesystem::path& file, std::string_view text);
+
+/// Whether a system error of a file operation is the user's to fix (no
+/// permission, a read-only or full file system, a file size limit, a path
+/// that is a file or missing, ...), which the CLI reports as bad input (exit
+/// status 2) rather than an internal error.
+bool user_can_fix(const std::error_code& error);
 
 /// Writes all of `text` to the open descriptor `fd` (retrying on EINTR and short writes).
 /// @throws std::system_error naming `file`.
