@@ -1,14 +1,17 @@
 /// @file
 /// `dcmstress robot info DIR`: the summary of a robot folder's model.
 /// `dcmstress robot check DIR`: validates a robot folder (URDF, robot.toml,
-/// nominal stance); exit status 2 with a message naming the file and key or
-/// element when something is wrong.
+/// nominal stance, the feet of both against each other, the conversion for
+/// the simulator and a standing second in it); exit status 2 with a message
+/// naming the file and key or element when something is wrong.
 
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "commands.hpp"
+#include "dcmstress/episode/standing_trial.hpp"
+#include "dcmstress/robot/robot_assets.hpp"
 #include "dcmstress/robot/robot_info.hpp"
 
 namespace dcmstress::app {
@@ -24,10 +27,15 @@ void add_robot_command(CLI::App& app) {
   info->add_option("DIR", *folder, "Robot folder, e.g. robots/toro")->required();
   info->callback([folder] { std::cout << robot::robot_info_text(*folder); });
 
-  CLI::App* check =
-      robot_cmd->add_subcommand("check", "Validate a robot folder; exit status 2 with the reason if it is not valid");
+  CLI::App* check = robot_cmd->add_subcommand(
+      "check",
+      "Validate a robot folder (and stand it for 1 s in the simulator); exit status 2 with the reason if it is not valid");
   check->add_option("DIR", *folder, "Robot folder, e.g. robots/toro")->required();
-  check->callback([folder] { std::cout << robot::robot_check_text(*folder); });
+  check->callback([folder] {
+    const std::string ok = robot::robot_check_text(*folder);
+    const std::string stood = episode::standing_trial(robot::load_robot_assets(*folder));
+    std::cout << ok << stood;
+  });
 }
 
 }  // namespace dcmstress::app

@@ -12,6 +12,7 @@ add_library(dcmstress_episode STATIC
   src/episode_toml.cpp
   src/footstep_csv.cpp
   src/run_episode.cpp
+  src/standing_trial.cpp
 )
 add_library(dcmstress::episode ALIAS dcmstress_episode)
 target_include_directories(dcmstress_episode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,6 +4,7 @@
 # lib/io, lib/model, lib/control and lib/sim's configuration (its headers; it
 # runs no simulation).
 add_library(dcmstress_robot STATIC
+  src/foot_geometry.cpp
   src/robot_assets.cpp
   src/robot_config.cpp
   src/robot_info.cpp

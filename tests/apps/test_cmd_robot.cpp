@@ -1,4 +1,7 @@
-// `dcmstress robot info|check`, run as a user would: exit status, stdout, stderr.
+// `dcmstress robot info|check`, run as a user would: exit status, stdout,
+// stderr. check also passes urdfdom's own errors on (with the line of the
+// link), rejects a foot box of size 0 or smaller than the polygon, and
+// stands the robot for a second in Bullet.
 
 #include <catch2/catch.hpp>
 
@@ -39,10 +42,35 @@ TEST_CASE("robot info prints the model summary") {
                           Contains("CoM height 0.925") && Contains("0.190 m x 0.095 m") && Contains("l_ankle_pitch"));
 }
 
-TEST_CASE("robot check accepts TORO") {
+TEST_CASE("robot check accepts TORO and stands it for a second in the simulator") {
   const auto run = run_cli("robot check robots/toro");
   CHECK(run.status == 0);
-  CHECK_THAT(run.out, Contains("robots/toro: OK"));
+  CHECK_THAT(run.out, Contains("robots/toro: OK") && Contains("robots/toro: stood 1 s in Bullet"));
+}
+
+TEST_CASE("robot check refuses what urdfdom swallowed, a foot box of size 0 and a robot that does not stand") {
+  struct Case {
+    std::string file, from, to, message;
+  };
+  const std::string collision = "<collision>\n      <origin xyz=\"0.04 0 -0.055\"";
+  const std::string foot_box = "<geometry><box size=\"0.19 0.095 0.05\"/></geometry>\n    </collision>";
+  const Case c =
+      GENERATE_COPY(Case{"toro.urdf", collision, "<collision>\n      <origin xyz=\"0.04 zero -0.055\"",
+                         "toro.urdf:178: urdfdom: Unable to parse component [zero] to a double"},
+                    Case{"toro.urdf", foot_box,
+                         "<geometry><boxx size=\"0.19 0.095 0.05\"/></geometry>\n    </collision>",
+                         "toro.urdf:178: urdfdom: Unknown geometry type 'boxx'"},
+                    Case{"toro.urdf", foot_box, "<geometry><box size=\"0.19 0.095 0\"/></geometry>\n    </collision>",
+                         "feet.left.link: the URDF"},
+                    Case{"robot.toml", "polygon = [[0.095, 0.0475]", "polygon = [[0.15, 0.0475]",
+                         "feet.left.polygon: vertex [0.15, 0.0475] m (at sole_offset) is not on the bottom face"},
+                    Case{"robot.toml", "fall_pelvis_min_height = 0.60", "fall_pelvis_min_height = 2.5",
+                         "the robot does not stand for 1 s in the simulator: fell (pelvis_low)"});
+  CAPTURE(c.file, c.to);
+  const auto run = run_cli("robot check " + broken_toro(c.file, c.from, c.to).string());
+  CHECK(run.status == 2);
+  CHECK_THAT(run.err, Contains(c.message));
+  CHECK(run.out.empty());
 }
 
 TEST_CASE("robot check rejects a malformed robot folder with exit status 2 and the reason") {

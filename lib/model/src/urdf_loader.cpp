@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <mutex>
 #include <sstream>
@@ -204,13 +205,35 @@ class TreeBuilder {
   std::string source_;
 };
 
-// Builds the model from what urdfdom parsed, or throws naming `source`.
+// "source:line" of the element urdfdom's message names ("... for Link [l_foot]"), else "source".
+std::string located(const std::string& source, const std::string& xml, const std::string& message) {
+  for (const char* kind : {"Link [", "link [", "Joint [", "joint ["}) {
+    const std::size_t at = message.find(kind);
+    if (at == std::string::npos) continue;
+    const std::size_t start = at + std::char_traits<char>::length(kind);
+    const std::size_t end = message.find(']', start);
+    if (end == std::string::npos) continue;
+    const std::string element = kind[0] == 'L' || kind[0] == 'l' ? "<link" : "<joint";
+    const std::string name = "name=\"" + message.substr(start, end - start) + "\"";
+    for (std::size_t tag = xml.find(element); tag != std::string::npos; tag = xml.find(element, tag + 1)) {
+      const std::size_t close = xml.find('>', tag);
+      if (close != std::string::npos && xml.substr(tag, close - tag).find(name) != std::string::npos)
+        return source + ":" + std::to_string(1 + std::count(xml.begin(), xml.begin() + static_cast<long>(tag), '\n'));
+    }
+  }
+  return source;
+}
+
+// Builds the model from what urdfdom parsed, or throws naming `source`. An
+// error urdfdom logged is an error even when it returned a model (it drops
+// a <collision> or <visual> whose <origin> or <geometry> it cannot read).
 Model build(const urdf::ModelInterfaceSharedPtr& urdf, const std::string& urdf_errors, const std::string& source,
-            std::span<const FrameSpec> frames) {
+            const std::string& xml, std::span<const FrameSpec> frames) {
   if (!urdf) {
-    throw InputError(source +
+    throw InputError(located(source, xml, urdf_errors) +
                      ": not a valid URDF: " + (urdf_errors.empty() ? std::string("urdfdom rejected it") : urdf_errors));
   }
+  if (!urdf_errors.empty()) throw InputError(located(source, xml, urdf_errors) + ": urdfdom: " + urdf_errors);
   TreeBuilder tree(*urdf, source);
   tree.add_root(*urdf->getRoot());
   if (!(tree.bodies_.size() > 1)) {
@@ -235,7 +258,7 @@ Model build(const urdf::ModelInterfaceSharedPtr& urdf, const std::string& urdf_e
 Model build_model_from_xml(const std::string& urdf_xml, const std::string& source, std::span<const FrameSpec> frames) {
   CapturedUrdfErrors errors;
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(urdf_xml);
-  return build(urdf, errors.text(), source, frames);
+  return build(urdf, errors.text(), source, urdf_xml, frames);
 }
 
 Model build_model(const std::filesystem::path& urdf_file, std::span<const FrameSpec> frames) {
@@ -243,9 +266,10 @@ Model build_model(const std::filesystem::path& urdf_file, std::span<const FrameS
   if (!std::filesystem::is_regular_file(urdf_file, ec)) {
     throw InputError(urdf_file.string() + ": no such URDF file");
   }
-  CapturedUrdfErrors errors;
-  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(urdf_file.string());
-  return build(urdf, errors.text(), urdf_file.string(), frames);
+  std::ifstream in(urdf_file, std::ios::binary);
+  std::ostringstream xml;
+  xml << in.rdbuf();
+  return build_model_from_xml(xml.str(), urdf_file.string(), frames);
 }
 
 }  // namespace dcmstress::model

@@ -6,6 +6,7 @@
 
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/robot/robot_model.hpp"
+#include "foot_geometry.hpp"
 
 namespace dcmstress::robot {
 namespace {
@@ -22,6 +23,7 @@ RobotAssets load_robot_assets(const std::filesystem::path& robot_folder) {
   Eigen::VectorXd q_nominal = robot_nominal_stance(model, config);
   std::shared_ptr<const urdf::ModelInterface> urdf = urdf::parseURDF(read_urdf(config));
   if (!urdf) throw InputError(config.urdf.string() + ": the simulator could not parse this URDF");
+  check_foot_geometry(*urdf, config);
   return RobotAssets{std::move(config), std::move(urdf), std::move(model), std::move(q_nominal)};
 }
 
