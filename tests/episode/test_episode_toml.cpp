@@ -160,3 +160,10 @@ TEST_CASE("SS and DS are the phases", "[episode_toml]") {
 TEST_CASE("a step that is not a whole number is refused", "[episode_toml]") {
   CHECK_THROWS_AS(parse("[push]\nstep = 2.5\ndirection_deg = 0\nimpulse = 5\n"), dcmstress::InputError);
 }
+
+TEST_CASE("fractional counts are refused, not truncated: gait.steps = 2.7, push.step = 1.9", "[episode_toml]") {
+  CHECK_THAT(input_error_message([] { parse("[gait]\nsteps = 2.7\n"); }),
+             Catch::Matchers::Contains(":2: gait.steps: expected a whole number, got 2.7"));
+  CHECK_THAT(input_error_message([] { parse("[push]\nstep = 1.9\ndirection_deg = 0\nimpulse = 5\n"); }),
+             Catch::Matchers::Contains(":2: push.step: expected a whole number, got 1.9"));
+}

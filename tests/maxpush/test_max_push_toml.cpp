@@ -92,7 +92,8 @@ TEST_CASE("bad max-push campaigns name file, line and key", "[max_push_toml]") {
   CHECK_THAT(error_of(kPush + "[max_push]\nmin = 0\n"), Contains("m.toml:8: max_push.min: 0 is out of range"));
   CHECK_THAT(error_of(kPush + "[max_push]\ntolerance = 80\n"),
              Contains("max_push.tolerance: must be less than max - min"));
-  CHECK_THAT(error_of(kPush + "[max_push]\nss_phases = 2.5\n"), Contains("max_push.ss_phases: must be a whole number"));
+  CHECK_THAT(error_of(kPush + "[max_push]\nss_phases = 2.5\n"),
+             Contains("max_push.ss_phases: expected a whole number, got 2.5"));
   CHECK_THAT(error_of(kPush + "[max_push]\nphase_steps = [3]\n"),
              Contains("max_push.phase_steps: sampled only with ss_phases or ds_phases"));
   CHECK_THAT(error_of(kPush + "[max_push]\nss_phases = 1\nphase_steps = [3, 3]\n"), Contains("step 3 is listed twice"));

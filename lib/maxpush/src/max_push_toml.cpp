@@ -15,10 +15,8 @@ constexpr double kMaxImpulse = 1e4;  // N s
 constexpr double kMaxPhases = 1000;  // instants of a phase
 constexpr double kMaxSearches = 1e6;
 
-std::size_t whole_number(io::StrictTomlTable& t, const char* key, double upper, const char* unit) {
-  const double v = t.number(key, 0, upper, unit);
-  if (v != std::floor(v)) t.error(key, "must be a whole number");
-  return static_cast<std::size_t>(v);
+std::size_t count(io::StrictTomlTable& t, const char* key, double upper, const char* unit) {
+  return static_cast<std::size_t>(t.whole_number(key, 0, upper, unit));
 }
 
 void read_max_push(io::StrictTomlTable t, MaxPushSpec& spec) {
@@ -28,8 +26,8 @@ void read_max_push(io::StrictTomlTable t, MaxPushSpec& spec) {
   if (r.max <= r.min) t.error(t.has("max") ? "max" : "min", "the range needs min < max (defaults: min 1, max 65 N s)");
   if (t.has("tolerance")) r.tolerance = t.number("tolerance", 0.0, kMaxImpulse, "N s", true);
   if (r.tolerance >= r.max - r.min) t.error("tolerance", "must be less than max - min");
-  if (t.has("ss_phases")) spec.ss_phases = whole_number(t, "ss_phases", kMaxPhases, "(instants of the single support)");
-  if (t.has("ds_phases")) spec.ds_phases = whole_number(t, "ds_phases", kMaxPhases, "(instants of the double support)");
+  if (t.has("ss_phases")) spec.ss_phases = count(t, "ss_phases", kMaxPhases, "(instants of the single support)");
+  if (t.has("ds_phases")) spec.ds_phases = count(t, "ds_phases", kMaxPhases, "(instants of the double support)");
   if (t.has("phase_steps")) {
     if (!spec.samples_phases()) t.error("phase_steps", "sampled only with ss_phases or ds_phases > 0");
     const std::vector<double> steps = t.type("phase_steps") == toml::node_type::array
