@@ -16,6 +16,21 @@ option(DCMSTRESS_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 
 add_compile_options(-Wall -Wextra -Wshadow)
 
+# Sanitizer builds (docs/reliability.md): AddressSanitizer and
+# UndefinedBehaviorSanitizer for the tests, and the libFuzzer targets (clang).
+option(DCMSTRESS_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+option(DCMSTRESS_FUZZ "Build the libFuzzer targets of fuzz/ (clang; implies the sanitizers)" OFF)
+if(DCMSTRESS_SANITIZE OR DCMSTRESS_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(DCMSTRESS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DCMSTRESS_FUZZ needs clang (CXX=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Every dependency is a Debian 12 package (scripts/install-deps.sh).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
@@ -58,6 +73,11 @@ if(DCMSTRESS_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(DCMSTRESS_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()
 
 if(DCMSTRESS_BUILD_BENCH)

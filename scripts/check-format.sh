@@ -12,7 +12,7 @@ fi
 [ -f .clang-format ] || { echo "check-format: no .clang-format at the repository root" >&2; exit 1; }
 files=()
 while IFS= read -r -d '' f; do files+=("$f"); done < <(git ls-files -z -- \
-  'lib/*.cpp' 'lib/*.hpp' 'apps/*.cpp' 'apps/*.hpp' 'tests/*.cpp' 'tests/*.hpp' 'bench/*.cpp' 'bench/*.hpp')
+  'lib/*.cpp' 'lib/*.hpp' 'apps/*.cpp' 'apps/*.hpp' 'tests/*.cpp' 'tests/*.hpp' 'bench/*.cpp' 'bench/*.hpp' 'fuzz/*.cpp' 'fuzz/*.hpp')
 [ ${#files[@]} -ne 0 ] || exit 0
 # --dry-run -Werror: one "FILE:LINE:COL: error: ..." per offending line, nothing changed.
 status=0

@@ -9,4 +9,4 @@ if ! command -v clang-format >/dev/null; then
   exit 1
 fi
 git ls-files -z -- 'lib/*.cpp' 'lib/*.hpp' 'apps/*.cpp' 'apps/*.hpp' 'tests/*.cpp' 'tests/*.hpp' \
-  'bench/*.cpp' 'bench/*.hpp' | xargs -0 --no-run-if-empty clang-format -i --style=file
+  'bench/*.cpp' 'bench/*.hpp' 'fuzz/*.cpp' 'fuzz/*.hpp' | xargs -0 --no-run-if-empty clang-format -i --style=file

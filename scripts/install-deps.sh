@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages dcmstress builds and tests with; nothing else is fetched.
 # Idempotent: packages already present are left alone, so a second run costs about a second.
+# Usage: scripts/install-deps.sh [--fuzz]
 set -euo pipefail
 
 packages=(
@@ -16,6 +17,10 @@ packages=(
   libopenmpi-dev openmpi-bin        # MPI executor of campaigns
   clang-format           # clang-format 14: scripts/format.sh, scripts/check-format.sh
 )
+# --fuzz: also clang 14 and its libFuzzer and sanitizer runtimes (docs/reliability.md, "Fuzzing").
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang-14 libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

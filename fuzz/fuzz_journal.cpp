@@ -1,0 +1,18 @@
+/// @file
+/// libFuzzer target: campaign journals (journal.csv, read on --resume and by
+/// merge) of results/baseline's campaign, with every row checked against
+/// the campaign's own draws.
+
+#include "dcmstress/campaign/campaign_toml.hpp"
+#include "dcmstress/campaign/episode_journal.hpp"
+#include "dcmstress/executor/shard.hpp"
+#include "fuzz_input.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const dcmstress::campaign::CampaignSpec spec =
+      dcmstress::campaign::load_campaign_spec(DCMSTRESS_SOURCE_DIR "/results/baseline/campaign.toml");
+  return dcmstress::fuzz::accept_input_errors([&] {
+    dcmstress::campaign::parse_journal(dcmstress::fuzz::text_of(data, size), "journal.csv", spec,
+                                       dcmstress::executor::Shard{});
+  });
+}
