@@ -22,5 +22,6 @@ foreach(target ${fuzz_targets})
   add_test(NAME fuzz_${target}
            COMMAND fuzz_${target} -max_total_time=${DCMSTRESS_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
                    -print_final_stats=1 ${found} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
-  set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz TIMEOUT 0)
+  set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz TIMEOUT 0
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endforeach()

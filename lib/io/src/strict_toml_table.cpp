@@ -74,9 +74,10 @@ StrictTomlTable::StrictTomlTable(const toml::table& table, std::filesystem::path
     if (std::find(allowed_.begin(), allowed_.end(), key.str()) != allowed_.end()) {
       continue;
     }
+    const std::string_view name = key.str();  // a structured binding cannot be captured (clang 14)
     const auto nearest =
         std::min_element(allowed_.begin(), allowed_.end(), [&](const std::string& a, const std::string& b) {
-          return edit_distance(key.str(), a) < edit_distance(key.str(), b);
+          return edit_distance(name, a) < edit_distance(name, b);
         });
     std::string list;
     for (const auto& k : allowed_) {
