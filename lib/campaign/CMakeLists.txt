@@ -14,6 +14,7 @@ add_library(dcmstress_campaign STATIC
   src/episode_record.cpp
   src/journal_check.cpp
   src/merge_command.cpp
+  src/parameter_toml.cpp
   src/recovery_table.cpp
   src/run_command.cpp
 )

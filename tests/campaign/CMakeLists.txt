@@ -17,8 +17,13 @@ dcmstress_test(test_campaign_campaign_runner SOURCES test_campaign_runner.cpp
 dcmstress_cli_test(test_campaign_cli_run SOURCES test_cli_run.cpp)
 # Journals, locks and failed writes through the CLI.
 dcmstress_cli_test(test_campaign_cli_reliability SOURCES test_cli_reliability.cpp)
+# Gait parameters and walk-only campaigns through the CLI.
+dcmstress_cli_test(test_campaign_cli_gait SOURCES test_cli_gait.cpp)
 # The same under mpirun, when this build has the MPI executor.
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   dcmstress_cli_test(test_campaign_cli_mpi SOURCES test_cli_mpi.cpp)
   target_compile_definitions(test_campaign_cli_mpi PRIVATE MPIRUN="${MPIEXEC_EXECUTABLE}")
 endif()
+# Gait parameters of campaign files (their four forms, combinations, draws, columns, tables, walk-only campaigns).
+dcmstress_test(test_campaign_gait_parameters SOURCES test_gait_parameters.cpp
+  LIBS dcmstress::campaign nlohmann_json::nlohmann_json LABELS unit)

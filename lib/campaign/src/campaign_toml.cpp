@@ -8,17 +8,10 @@
 #include "dcmstress/episode/episode_toml.hpp"
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/io/text_file.hpp"
+#include "parameter_toml.hpp"
 
 namespace dcmstress::campaign {
 namespace {
-
-/// The allowed values of a parameter.
-struct Range {
-  double lower, upper;
-  const char* unit;
-  bool open_lower = false;
-  bool integer = false;
-};
 
 constexpr Range kStep{0, 10000, "(step index)", false, true};
 constexpr Range kOffset{0.0, 10.0, "s"};
@@ -26,86 +19,7 @@ constexpr Range kFraction{0.0, 0.999, "(fraction of the phase)"};
 constexpr Range kDirection{-360.0, 720.0, "deg"};
 constexpr Range kImpulse{0.0, 1e4, "N s", true};
 constexpr Range kDuration{0.0, 5.0, "s", true};
-constexpr std::size_t kMaxListSize = 100000;
 constexpr double kMaxEpisodes = 1e8;
-/// A truncated normal must keep at least this probability mass, so that redrawing ends quickly.
-constexpr double kMinNormalMass = 0.01;
-
-double standard_normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
-
-void require_integers(io::StrictTomlTable& t, const std::string& key, const std::vector<double>& values) {
-  for (double v : values)
-    if (v != std::floor(v)) t.error(key, "expected whole numbers (a step index), got " + std::to_string(v));
-}
-
-std::vector<double> read_grid(io::StrictTomlTable& g, const std::string& key, const Range& r) {
-  const double start = g.number("start", r.lower, r.upper, r.unit, r.open_lower);
-  const double stop = g.number("stop", r.lower, r.upper, r.unit, r.open_lower);
-  const double step = g.number("step", 0.0, r.upper - r.lower, r.unit, true);
-  if (stop < start) g.error("stop", "must be >= start");
-  const double count = std::floor((stop - start) / step + 1e-9) + 1.0;
-  if (count > static_cast<double>(kMaxListSize)) g.error("step", "the grid has more than 100000 values");
-  std::vector<double> values;
-  for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k)
-    values.push_back(start + static_cast<double>(k) * step);
-  if (r.integer) require_integers(g, key, values);
-  return values;
-}
-
-ParameterSource read_distribution(io::StrictTomlTable& d, const Range& r) {
-  const std::string kind = d.string("distribution");
-  if (kind == "uniform") {
-    if (d.has("mean") || d.has("sd"))
-      d.error(d.has("mean") ? "mean" : "sd", "not a key of a uniform distribution (allowed: min, max)");
-    Uniform u{d.number("min", r.lower, r.upper, r.unit, r.open_lower),
-              d.number("max", r.lower, r.upper, r.unit, r.open_lower)};
-    if (u.max < u.min) d.error("max", "must be >= min");
-    if (r.integer && (u.min != std::floor(u.min) || u.max != std::floor(u.max)))
-      d.error("min", "the bounds of a step index must be whole numbers");
-    return u;
-  }
-  if (kind == "normal") {
-    if (r.integer) d.error("distribution", "a step index takes a list, a grid or a uniform distribution (not normal)");
-    Normal n{d.number("mean", r.lower, r.upper, r.unit, r.open_lower),
-             d.number("sd", 0.0, r.upper - r.lower, r.unit, true),
-             d.number("min", r.lower, r.upper, r.unit, r.open_lower),
-             d.number("max", r.lower, r.upper, r.unit, r.open_lower)};
-    if (n.max <= n.min) d.error("max", "must be > min");
-    const double mass = standard_normal_cdf((n.max - n.mean) / n.sd) - standard_normal_cdf((n.min - n.mean) / n.sd);
-    if (mass < kMinNormalMass)
-      d.error("min", "[min, max] holds less than 1 % of the normal's probability: move the bounds towards the mean");
-    return n;
-  }
-  d.error("distribution", "'" + kind + "' is not a distribution (allowed: uniform, normal)");
-}
-
-/// A fixed number, a list, a grid {start, stop, step} or a distribution {distribution = "uniform"|"normal", ...}.
-ParameterSource read_source(io::StrictTomlTable& t, const std::string& key, const Range& r) {
-  switch (t.type(key)) {
-    case toml::node_type::array: {
-      std::vector<double> values = t.numbers(key, 1, r.lower, r.upper, r.unit, r.open_lower);
-      if (values.size() > kMaxListSize) t.error(key, "more than 100000 values");
-      if (r.integer) require_integers(t, key, values);
-      return values;
-    }
-    case toml::node_type::table: {
-      io::StrictTomlTable sub = t.table(key, {"start", "stop", "step", "distribution", "min", "max", "mean", "sd"});
-      if (sub.has("distribution")) {
-        for (const char* k : {"start", "stop", "step"})
-          if (sub.has(k)) sub.error(k, "a table is either a grid {start, stop, step} or a distribution, not both");
-        return read_distribution(sub, r);
-      }
-      for (const char* k : {"min", "max", "mean", "sd"})
-        if (sub.has(k)) sub.error(k, "only in a distribution (add distribution = \"uniform\" or \"normal\")");
-      return read_grid(sub, key, r);
-    }
-    default: {
-      const double v = t.number(key, r.lower, r.upper, r.unit, r.open_lower);
-      if (r.integer) require_integers(t, key, {v});
-      return std::vector<double>{v};
-    }
-  }
-}
 
 Parameter make_parameter(std::string prefix, const char* key, ParameterTarget target, bool swing,
                          ParameterSource source) {
@@ -155,21 +69,33 @@ void read_perturbation(io::StrictTomlTable& t, bool swing, CampaignCommand comma
                                                  : ParameterSource{std::vector<double>{0.1}}));
 }
 
-/// The lowest and highest value a parameter can take.
-std::pair<double, double> span(const Parameter& p) {
-  if (p.is_list())
-    return {*std::min_element(p.values().begin(), p.values().end()),
-            *std::max_element(p.values().begin(), p.values().end())};
-  if (const auto* u = std::get_if<Uniform>(&p.source)) return {u->min, u->max};
-  const Normal& n = std::get<Normal>(p.source);
-  return {n.min, n.max};
+/// The gait numbers given as a list, a grid or a distribution, as parameters
+/// gait.<key> in kGaitNumbers order (read_gait reads the others into the base
+/// episode). Max-push takes one gait: its results have no gait columns.
+std::vector<Parameter> read_gait_parameters(io::StrictTomlTable& gait, CampaignCommand command) {
+  std::vector<Parameter> out;
+  for (const episode::GaitNumberKey& n : episode::kGaitNumbers) {
+    const std::string key(n.key);
+    if (!gait.has(key) || !varies(gait, key)) continue;
+    if (command == CampaignCommand::MaxPush)
+      gait.error(key,
+                 "max-push takes one value here (a list, a grid or a distribution of the gait is for `dcmstress run`)");
+    Parameter p = make_parameter("gait", key.c_str(), ParameterTarget::Gait, false,
+                                 read_source(gait, key, Range{n.lower, n.upper, n.unit}));
+    p.gait = n.number;
+    out.push_back(std::move(p));
+  }
+  return out;
 }
 
 TableAxis read_axis(io::StrictTomlTable& t, const char* key, const char* edges_key, const std::string& fallback,
                     const std::vector<Parameter>& parameters) {
   TableAxis axis;
   axis.parameter = t.has(key) ? t.string(key) : fallback;
-  if (axis.parameter.empty()) return axis;
+  if (axis.parameter.empty()) {
+    if (t.has(edges_key)) t.error(edges_key, std::string("bin edges of no parameter: give ") + key);
+    return axis;
+  }
   if (axis.parameter == kSwingTouchdownErrorAxis) {
     axis.result = true;
     if (!t.has(edges_key)) t.error(key, axis.parameter + " is a result: give " + edges_key + " (bin edges, m)");
@@ -184,8 +110,10 @@ TableAxis read_axis(io::StrictTomlTable& t, const char* key, const char* edges_k
   if (p == parameters.end()) {
     std::string names;
     for (const Parameter& q : parameters) names += (names.empty() ? "" : ", ") + q.name;
-    names += std::string(", ") + kSwingTouchdownErrorAxis;
-    t.error(key, "'" + axis.parameter + "' is not a parameter of this campaign (allowed: " + names + ")");
+    names += std::string(names.empty() ? "" : ", ") + kSwingTouchdownErrorAxis;
+    const bool gait = axis.parameter.rfind("gait.", 0) == 0;
+    t.error(key, "'" + axis.parameter + "' is not a parameter of this campaign (allowed: " + names + ")" +
+                     (gait ? "; a gait key is a parameter when it is a list, a grid or a distribution" : ""));
   }
   if (t.has(edges_key)) {
     axis.edges = t.numbers(edges_key, 2, -1e6, 1e6, "");
@@ -266,12 +194,12 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
     spec.samples = static_cast<std::size_t>(samples);
   }
   if (root.has("stand_time")) base.stand_time = root.number("stand_time", 0.0, 60.0, "s");
+  std::vector<Parameter> gait_parameters;
   if (root.has("gait")) {
     io::StrictTomlTable gait = root.table("gait", episode::kGaitKeys);
-    episode::read_gait(gait, base);
+    episode::read_gait(gait, base, true);
+    gait_parameters = read_gait_parameters(gait, command);
   }
-  if (!root.has("push") && !root.has("swing_disturbance"))
-    root.error("push", "missing: a campaign needs a [push] or a [swing_disturbance] table");
   if (root.has("push")) {
     io::StrictTomlTable t = root.table("push", {"link", "point", "step", "phase", "offset", "fraction", "direction_deg",
                                                 "impulse", "duration"});
@@ -293,17 +221,22 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
     }
     read_perturbation(t, true, command, spec.parameters);
   }
+  for (Parameter& p : gait_parameters) spec.parameters.push_back(std::move(p));
   if (root.has("termination"))
     episode::read_termination(root.table("termination", episode::kTerminationKeys), base.termination);
 
-  const std::string prefix = base.push ? "push" : "swing";
+  // The default axes: the direction and the impulse of the push (of the swing
+  // disturbance if there is no push); a walk-only campaign: no binning.
+  const char* prefix = base.push ? "push." : base.swing_disturbance ? "swing." : nullptr;
+  const std::string x_default = prefix ? prefix + std::string("direction_deg") : std::string();
+  const std::string y_default = prefix ? prefix + std::string("impulse") : std::string();
   if (root.has("table")) {
     io::StrictTomlTable table = root.table("table", {"x", "y", "x_edges", "y_edges"});
-    spec.x = read_axis(table, "x", "x_edges", prefix + ".direction_deg", spec.parameters);
-    spec.y = read_axis(table, "y", "y_edges", prefix + ".impulse", spec.parameters);
-  } else if (!max_push) {  // max-push has no tables
-    spec.x.parameter = prefix + ".direction_deg";
-    spec.y.parameter = prefix + ".impulse";
+    spec.x = read_axis(table, "x", "x_edges", x_default, spec.parameters);
+    spec.y = read_axis(table, "y", "y_edges", y_default, spec.parameters);
+  } else if (!max_push && prefix) {  // max-push has no tables
+    spec.x.parameter = x_default;
+    spec.y.parameter = y_default;
     for (const TableAxis* axis : {&spec.x, &spec.y}) {
       const auto p = std::find_if(spec.parameters.begin(), spec.parameters.end(),
                                   [&](const Parameter& q) { return q.name == axis->parameter; });
