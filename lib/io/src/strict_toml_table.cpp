@@ -8,6 +8,8 @@
 #include <utility>
 
 #include "dcmstress/input_error.hpp"
+#include "dcmstress/io/input_limits.hpp"
+#include "dcmstress/io/toml_nesting.hpp"
 
 namespace dcmstress::io {
 namespace {
@@ -55,6 +57,8 @@ std::string range_text(double lower, double upper, std::string_view unit, bool o
 }  // namespace
 
 toml::table parse_toml(const std::string& text, const std::filesystem::path& file) {
+  check_size_and_lines(text, file, kTomlLimits);
+  check_toml_nesting(text, file, kTomlLimits.max_depth);
   try {
     return toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
@@ -70,9 +74,10 @@ StrictTomlTable::StrictTomlTable(const toml::table& table, std::filesystem::path
     if (std::find(allowed_.begin(), allowed_.end(), key.str()) != allowed_.end()) {
       continue;
     }
+    const std::string_view name = key.str();  // a structured binding cannot be captured (clang 14)
     const auto nearest =
         std::min_element(allowed_.begin(), allowed_.end(), [&](const std::string& a, const std::string& b) {
-          return edit_distance(key.str(), a) < edit_distance(key.str(), b);
+          return edit_distance(name, a) < edit_distance(name, b);
         });
     std::string list;
     for (const auto& k : allowed_) {
