@@ -70,6 +70,7 @@ TEST_CASE("TORO's robot folder loads into plain structs") {
   CHECK(config.step_limits.min_foot_distance == Approx(0.18));
   CHECK(config.controller.k_xi.x() == Approx(3.0));
   CHECK(config.controller.swing_frequency == Approx(20.0));
+  CHECK(config.controller.torso_frequency == Approx(10.0));
   CHECK(config.sim.ground_friction == Approx(0.9));
   CHECK(config.sim.foot_foot_collision);
   CHECK(config.sim.fall.pelvis_min_height == Approx(0.60));
