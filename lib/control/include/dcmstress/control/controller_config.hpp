@@ -21,13 +21,13 @@ namespace dcmstress::control {
 /// Gains of the whole-body controller.
 struct Gains {
   Eigen::Vector3d k_xi{3.0, 3.0, 3.0};  ///< 1/s, DCM tracking gain K_xi (seed paper eq. (10))
-  double swing_frequency = 15.0;        ///< rad/s, natural frequency of the swing-foot error
+  double swing_frequency = 20.0;        ///< rad/s, natural frequency of the swing-foot error
                                         ///< (position and orientation), critically damped
   double torso_frequency = 10.0;        ///< rad/s, natural frequency of the torso orientation
                                         ///< error (roll, pitch, yaw), critically damped
   double posture_frequency = 15.0;      ///< rad/s, natural frequency of the joint posture PD
-                                        ///< (joints off the legs), critically damped; each
-                                        ///< joint's gains scale with its inertia M_jj
+                                        ///< (joints off the legs), critically damped, as
+                                        ///< joint accelerations
 };
 
 /// Names of the model frames the controller works with.
