@@ -15,9 +15,9 @@ using dcmstress::episode::EpisodeSpec;
 using dcmstress::episode::Outcome;
 using dcmstress::episode::run_episode;
 using dcmstress::episode::TickRecord;
-using dcmstress::test::check_walk;
 using dcmstress::test::toro;
 using dcmstress::test::walk;
+using dcmstress::test::walk_failures;
 
 namespace {
 
@@ -48,23 +48,23 @@ TEST_CASE("TORO stands 10 s with a CoM drift under 5 mm", "[episode][sim]") {
 }
 
 TEST_CASE("TORO walks 20 steps of 0.15 m at T_SS/T_DS = 0.5/0.1 s", "[episode][sim]") {
-  check_walk(walk(20, 0.15, 0.5, 0.1));
+  CHECK(walk_failures(walk(20, 0.15, 0.5, 0.1)) == "");
 }
 
 TEST_CASE("TORO walks 20 steps of 0.15 m at T_SS/T_DS = 0.7/0.2 s", "[episode][sim]") {
-  check_walk(walk(20, 0.15, 0.7, 0.2));
+  CHECK(walk_failures(walk(20, 0.15, 0.7, 0.2)) == "");
 }
 
-TEST_CASE("TORO walks 10 steps backward", "[episode][sim]") { check_walk(walk(10, -0.1, 0.7, 0.2)); }
+TEST_CASE("TORO walks 10 steps backward", "[episode][sim]") { CHECK(walk_failures(walk(10, -0.1, 0.7, 0.2)) == ""); }
 
 TEST_CASE("TORO walks 10 steps sideways", "[episode][sim]") {
   EpisodeSpec spec = walk(10, 0.0, 0.7, 0.2);
   spec.gait.step_lateral = 0.1;
-  check_walk(spec);
+  CHECK(walk_failures(spec) == "");
 }
 
 TEST_CASE("TORO turns 90 degrees in 9 steps", "[episode][sim]") {
   EpisodeSpec spec = walk(9, 0.0, 0.7, 0.2);
   spec.gait.turn = std::numbers::pi / 18.0;
-  check_walk(spec);
+  CHECK(walk_failures(spec) == "");
 }

@@ -2,10 +2,11 @@
 /// @file
 /// Shared by the walking tests: a gait spec, and the checks every walk must pass.
 
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <sstream>
+#include <string>
 
+#include "dcmstress/episode/episode_result.hpp"
 #include "dcmstress/episode/run_episode.hpp"
 #include "episode_fixture.hpp"
 
@@ -34,17 +35,19 @@ inline double max_touchdown_yaw_error(const episode::EpisodeResult& r) {
   return e;
 }
 
-/// Walks the spec: no fall, every step taken, every touchdown within 2 cm
-/// and 0.05 rad, DCM RMS under 1.5 cm.
-inline void check_walk(const episode::EpisodeSpec& spec) {
+/// Walks the spec and names every way the walk misses its bar: a fall, a
+/// step not taken, a touchdown off by 2 cm or 0.05 rad or more, a DCM RMS of
+/// 1.5 cm or more. Empty when the walk passes.
+inline std::string walk_failures(const episode::EpisodeSpec& spec) {
   const episode::EpisodeResult r = episode::run_episode(toro(), spec);
-  INFO("reason " << r.reason << ", rms " << r.rms_dcm_error << ", max touchdown error " << max_touchdown_error(r)
-                 << " m, " << max_touchdown_yaw_error(r) << " rad");
-  REQUIRE(r.outcome == episode::Outcome::Recovered);
-  CHECK(r.steps_completed == spec.gait.steps + 1);
-  CHECK(max_touchdown_error(r) < 0.02);
-  CHECK(max_touchdown_yaw_error(r) < 0.05);
-  CHECK(r.rms_dcm_error < 0.015);
+  std::ostringstream out;
+  if (r.outcome != episode::Outcome::Recovered)
+    out << "outcome " << episode::to_string(r.outcome) << " (" << r.reason << "); ";
+  if (r.steps_completed != spec.gait.steps + 1) out << r.steps_completed << " steps; ";
+  if (max_touchdown_error(r) >= 0.02) out << "touchdown error " << max_touchdown_error(r) << " m; ";
+  if (max_touchdown_yaw_error(r) >= 0.05) out << "touchdown yaw error " << max_touchdown_yaw_error(r) << " rad; ";
+  if (r.rms_dcm_error >= 0.015) out << "DCM RMS " << r.rms_dcm_error << " m; ";
+  return out.str();
 }
 
 }  // namespace dcmstress::test
