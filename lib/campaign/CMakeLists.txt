@@ -12,6 +12,7 @@ add_library(dcmstress_campaign STATIC
   src/counter_random.cpp
   src/episode_journal.cpp
   src/episode_record.cpp
+  src/indicator_table.cpp
   src/journal_check.cpp
   src/merge_command.cpp
   src/paired_comparison.cpp

@@ -4,7 +4,9 @@
 # lib/robot, lib/sim, lib/control, lib/dcm, lib/model and lib/io.
 add_library(dcmstress_episode STATIC
   src/engine_support.cpp
+  src/body_meter.cpp
   src/episode_command.cpp
+  src/episode_meter.cpp
   src/episode_output.cpp
   src/episode_recorder.cpp
   src/episode_result.cpp

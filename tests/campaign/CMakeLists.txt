@@ -1,6 +1,6 @@
 # Tests of lib/campaign; one executable per unit (dcmstress_test in cmake/dcmstress_helpers.cmake).
 foreach(unit counter_random campaign_toml campaign_plan recovery_table episode_record campaign_spec
-        campaign_document paired_comparison)
+        campaign_document paired_comparison indicator_table)
   dcmstress_test(test_campaign_${unit} SOURCES test_${unit}.cpp LIBS dcmstress::campaign LABELS unit)
 endforeach()
 # Units that write files in tests/support's scratch folder (dcmstress::test_cli).

@@ -144,10 +144,18 @@ TEST_CASE("write_results writes the result files of a few records", "[campaign_o
   CHECK(summary["strategies"][0]["rate"] == 0.5);
   CHECK(summary["strategies"][1]["recovered"] == 2);
   CHECK(summary["strategies"][1]["rate"] == 1.0);
+  REQUIRE(summary["indicators"].size() == 2);
+  CHECK(summary["indicators"][0]["strategy"] == "ankle");
+  CHECK(summary["indicators"][0]["indicators"]["recovery_steps"]["n"] == 2);  // the error episode left out
+  CHECK(summary["indicators"][0]["indicators"]["joint_work"]["n"] == 0);
+  CHECK_THAT(read_file(out / "indicators.csv"),
+             StartsWith("indicator,strategy,push.direction_deg_low,push.direction_deg_high,push.impulse_low,"
+                        "push.impulse_high,n,q1,median,q3\nmax_step_adjustment,ankle,,,,,2,"));
 
   const std::string report = read_file(out / "report.md");
   CHECK_THAT(report, StartsWith("# Campaign report\n\n5 episodes on bullet, seed 7;"));
   CHECK_THAT(report, Contains("### ankle: recovered 1 of 2"));
+  CHECK_THAT(report, Contains("## Indicators\n") && Contains("| recovery_steps | 0.000 [0.000, 0.000] (2) |"));
   CHECK_THAT(report, Contains("![recovery_ankle.svg](recovery_ankle.svg)"));
   CHECK_THAT(report, Contains("![difference_ankle+stepping_no-stumble_minus_ankle.svg]"));
   for (const char* svg : {"recovery_ankle.svg", "recovery_ankle+stepping_no-stumble.svg",
@@ -161,7 +169,7 @@ TEST_CASE("write_results writes the result files of a few records", "[campaign_o
     CHECK(result_files().contains(entry.path()));
     ++files;
   }
-  CHECK(files == 4 + 3);  // no .part file left behind
+  CHECK(files == 5 + 3);  // no .part file left behind
 
   // Any order of the same records gives the same files.
   const fs::path again = fresh_folder("results-again");

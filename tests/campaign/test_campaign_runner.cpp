@@ -150,5 +150,5 @@ TEST_CASE("an injected failure is an error record with the message; no episode r
   CHECK(r.end_time == 0.0);
   CHECK(r.steps_completed == 0);
   CHECK(episodes_csv_row(spec(), r) ==
-        "5,ankle+stepping,bullet,1,SS,0.05,180,10,0.1,error,injected failure (test hook),,0,0,0,0,0,0,\n");
+        "5,ankle+stepping,bullet,1,SS,0.05,180,10,0.1,error,injected failure (test hook),,0,0,0,0,0,0,,,0,,,,\n");
 }

@@ -41,10 +41,12 @@ const CampaignSpec kOther = parse_campaign_spec(
     "impulse = [10, 20]\n",
     "o.toml");
 
-const std::string kRow0 = "0,ankle,bullet,3,SS,0.05,90,10,0.1,recovered,walk_completed,,7.6,12,0.01,0.005,0,0.002,\n";
-const std::string kRow3 = "3,ankle+stepping,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,\n";
+const std::string kRow0 =
+    "0,ankle,bullet,3,SS,0.05,90,10,0.1,recovered,walk_completed,,7.6,12,0.01,0.005,0,0.002,,,0,,,,\n";
+const std::string kRow3 =
+    "3,ankle+stepping,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,,,0,,,,\n";
 const std::string kRow5 =
-    "5,ankle+stepping,bullet,3,SS,0.05,180,10,0.1,error,injected failure (test hook),,0,0,0,0,0,0,\n";
+    "5,ankle+stepping,bullet,3,SS,0.05,180,10,0.1,error,injected failure (test hook),,0,0,0,0,0,0,,,0,,,,\n";
 
 fs::path fresh_file(const std::string& name) {
   const fs::path file = scratch_dir() / name;
@@ -89,7 +91,8 @@ TEST_CASE("appended rows are on disk at once and read back as records on reopeni
 TEST_CASE("a row that is not of this campaign is not appended", "[episode_journal]") {
   const fs::path file = fresh_file("refused.csv");
   EpisodeJournal journal(file, kSpec);
-  CHECK_THROWS_AS(journal.append("9,hip,bullet,3,SS,0.05,90,10,0.1,fell,x,,1,0,0,0,0,0,\n"), dcmstress::InputError);
+  CHECK_THROWS_AS(journal.append("9,hip,bullet,3,SS,0.05,90,10,0.1,fell,x,,1,0,0,0,0,0,,,0,,,,\n"),
+                  dcmstress::InputError);
   CHECK_THROWS_AS(journal.append("9,ankle\n"), dcmstress::InputError);
   CHECK(journal.records().empty());
   CHECK(read_file(file) == episodes_csv_header(kSpec));
@@ -118,13 +121,13 @@ TEST_CASE("another campaign's header or a row not of this campaign is refused na
 
   const fs::path bad = fresh_file("bad-row.csv");
   std::ofstream(bad) << episodes_csv_header(kSpec) << kRow0
-                     << "3,hip,bullet,3,SS,0.05,90,20,0.1,fell,x,,1,0,0,0,0,0,\n";
+                     << "3,hip,bullet,3,SS,0.05,90,20,0.1,fell,x,,1,0,0,0,0,0,,,0,,,,\n";
   CHECK(input_error_message([&] { const EpisodeJournal journal(bad, kSpec); }) ==
         bad.string() + ":3: strategy 'hip' is not in the campaign");
   const fs::path short_row = fresh_file("short-row.csv");
   std::ofstream(short_row) << episodes_csv_header(kSpec) << "3,ankle,bullet,3\n" << kRow0;
   CHECK(input_error_message([&] { const EpisodeJournal journal(short_row, kSpec); }) ==
-        short_row.string() + ":2: expected 19 columns, got 4");
+        short_row.string() + ":2: expected 25 columns, got 4");
 }
 
 TEST_CASE("read_journal reads the complete rows and leaves the file as it is", "[episode_journal]") {
@@ -140,7 +143,7 @@ TEST_CASE("read_journal reads the complete rows and leaves the file as it is", "
 
   const fs::path bad = fresh_file("read-bad.csv");
   std::ofstream(bad) << episodes_csv_header(kSpec) << kRow0 << kRow3
-                     << "5,ankle,bullet,3,SS,0.05,180,10,0.1,lost,x,,1,0,0,0,0,0,\n";
+                     << "5,ankle,bullet,3,SS,0.05,180,10,0.1,lost,x,,1,0,0,0,0,0,,,0,,,,\n";
   CHECK(input_error_message([&] { read_journal(bad, kSpec); }) ==
         bad.string() + ":4: outcome 'lost' (allowed: recovered, fell, error)");
   CHECK_THAT(input_error_message([&] { read_journal(bad, kOther); }),
@@ -157,20 +160,28 @@ TEST_CASE("a journal that parses but is not this campaign's run is refused namin
   // kRow0 is episode 0 (direction 90, impulse 10), kRow3 episode 3 (90, 20).
   const Case c = GENERATE(
       Case{kRow0 + kRow3 + kRow0, ":4: episode 0 is journalled twice (first at "},
-      Case{kRow0 + "3,ankle+stepping,bullet,3,SS,0.05,180,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,\n",
+      Case{kRow0 + "3,ankle+stepping,bullet,3,SS,0.05,180,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,,,0,,,,\n",
            ":3: column push.direction_deg: 180 is not the campaign's 90 for episode 3; the journal was edited"},
-      Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.2,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,\n",
+      Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.2,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,,,0,,,,\n",
            ":2: column push.duration: 0.2 is not the campaign's 0.1 for episode 3"},
-      Case{"3,ankle,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,\n",
+      Case{"3,ankle,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,,,0,,,,\n",
            ":2: column strategy: episode 3 is of strategy 'ankle+stepping', not 'ankle'"},
-      Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,nan,0.1,0.2,0.04,\n",
+      Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,nan,0.1,0.2,0.04,,,0,,,,\n",
            ":2: column max_dcm_error: nan is not a finite value >= 0"},
-      Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,inf,2.9,3,0.3,0.1,0.2,0.04,\n",
+      Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,inf,2.9,3,0.3,0.1,0.2,0.04,,,0,,,,\n",
            ":2: column fall_time: inf is not a finite value >= 0"},
-      Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,-0.1,0.2,0.04,\n",
+      Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,-0.1,0.2,0.04,,,0,,,,\n",
            ":2: column rms_dcm_error: -0.1 is not a finite value >= 0"},
-      Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,-nan\n",
-           ":2: column swing_touchdown_error_x: "});
+      Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,-nan,,0,,,,\n",
+           ":2: column swing_touchdown_error_x: "},
+      Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,,,0,,inf,,\n",
+           ":2: column joint_work: inf is not a finite value >= 0"},
+      Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,,-1,0,,,,\n",
+           ":2: column time_to_recover: -1 is not a finite value >= 0"},
+      Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,,,-2,,,,\n",
+           ":2: column recovery_steps: -2 is not a finite value >= 0"},
+      Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,,,0,,,,nan\n",
+           ":2: column min_cop_margin: nan is not finite"});
   CAPTURE(c.rows);
   const fs::path file = fresh_file("invalid.csv");
   const std::string text = episodes_csv_header(kSpec) + c.rows + "5,ankle+st";  // a torn line, kept too

@@ -1,6 +1,6 @@
 // episodes.csv rows: a record written and read back is the same record, and
 // a row read and written again is the same bytes (with and without a fall
-// time or a swing touchdown error, phase labels, awkward doubles); the
+// time, a swing touchdown error or indicators, phase labels, awkward doubles); the
 // header; rows of the wrong shape are refused naming where and the column;
 // make_record turns non-finite metrics into outcome error and cleans the
 // reason of commas, quotes and line breaks.
@@ -28,7 +28,7 @@ using dcmstress::test::input_error_message;
 namespace {
 
 // Columns: index, strategy, push.step, push.phase (labels SS, DS), push.offset,
-// push.direction_deg, push.impulse, push.duration, then the 10 metric columns.
+// push.direction_deg, push.impulse, push.duration, then the 16 metric columns.
 const CampaignSpec kSpec =
     parse_campaign_spec("strategies = [\"ankle\", \"ankle+stepping/no-stumble\"]\nseed = 7\n[push]\nstep = [2, 3]\n"
                         "phase = [\"SS\", \"DS\"]\ndirection_deg = [90, 180]\nimpulse = [10, 20]\n",
@@ -65,6 +65,12 @@ void check_same(const EpisodeRecord& a, const EpisodeRecord& b) {
   CHECK(a.max_step_adjustment == b.max_step_adjustment);
   CHECK(a.max_touchdown_error == b.max_touchdown_error);
   CHECK(a.swing_touchdown_error_x == b.swing_touchdown_error_x);
+  CHECK(a.indicators.time_to_recover == b.indicators.time_to_recover);
+  CHECK(a.indicators.recovery_steps == b.indicators.recovery_steps);
+  CHECK(a.indicators.peak_torque_fraction == b.indicators.peak_torque_fraction);
+  CHECK(a.indicators.joint_work == b.indicators.joint_work);
+  CHECK(a.indicators.max_torso_tilt == b.indicators.max_torso_tilt);
+  CHECK(a.indicators.min_cop_margin == b.indicators.min_cop_margin);
 }
 
 /// The row without its line break.
@@ -94,14 +100,15 @@ TEST_CASE("the header names index, strategy, engine, every parameter and the met
       episodes_csv_header(kSpec) ==
       "index,strategy,engine,push.step,push.phase,push.offset,push.direction_deg,push.impulse,push.duration,outcome,reason,"
       "fall_time,end_time,steps_completed,max_dcm_error,rms_dcm_error,max_step_adjustment,max_touchdown_error,"
-      "swing_touchdown_error_x\n");
+      "swing_touchdown_error_x,time_to_recover,recovery_steps,peak_torque_fraction,joint_work,max_torso_tilt,"
+      "min_cop_margin\n");
 }
 
 TEST_CASE("a record written and read back is the same record", "[episode_record]") {
   const EpisodeRecord r = fallen();
   CHECK(episodes_csv_row(kSpec, r) ==
         "13,ankle+stepping/no-stumble,bullet,3,DS,0.05,180,12.345678901234567,0.1,fell,pelvis_low,3.25,3.25,4,"
-        "0.30000000000000004,0.3333333333333333,5e-324,1.7976931348623157e+308,\n");
+        "0.30000000000000004,0.3333333333333333,5e-324,1.7976931348623157e+308,,,0,,,,\n");
   check_same(parse_episodes_csv_row(kSpec, line_of(r), "j.csv:2"), r);
 
   EpisodeRecord recovered = r;
@@ -111,9 +118,10 @@ TEST_CASE("a record written and read back is the same record", "[episode_record]
   recovered.reason = "walk_completed";
   recovered.fall_time.reset();
   recovered.swing_touchdown_error_x = -0.0875;
+  recovered.indicators = {0.45, 2, 1.0, 791.5, 0.39, -8.8e-05};
   const std::string line = line_of(recovered);
   CHECK_THAT(line, Contains(",ankle,bullet,3,SS,") && Contains(",recovered,walk_completed,,3.25,"));
-  CHECK(line.ends_with(",-0.0875"));
+  CHECK(line.ends_with(",-0.0875,0.45,2,1,791.5,0.39,-8.8e-05"));
   const EpisodeRecord back = parse_episodes_csv_row(kSpec, line, "j.csv:3");
   CHECK_FALSE(back.fall_time);
   CHECK(back.values[1] == 0);
@@ -122,10 +130,13 @@ TEST_CASE("a record written and read back is the same record", "[episode_record]
 
 TEST_CASE("a row read and written again is the same bytes", "[episode_record]") {
   const std::vector<std::string> lines{
-      "0,ankle,bullet,2,SS,0.05,90,10,0.1,recovered,walk_completed,,7.6,12,0.012,0.004,0,0.0015,",
-      "7,ankle+stepping/no-stumble,bullet,3,DS,0.05,180,20,0.1,fell,pelvis_low,2.875,2.875,3,0.25,0.1,0.2,0.05,-0.0875",
-      "3,ankle,bullet,2,DS,1e-05,90,1e+300,0.1,error,injected failure (test hook),,0,0,0,0,0,0,",
-      "12,ankle,bullet,3,SS,0.05,-0,2.2250738585072014e-308,0.1,fell,contact_torso,1.1,1.1,0,1.25,0.5,0.125,0.0625,0",
+      "0,ankle,bullet,2,SS,0.05,90,10,0.1,recovered,walk_completed,,7.6,12,0.012,0.004,0,0.0015,,0,0,0.94,608.03,"
+      "0.0026,-1.6e-06",
+      "7,ankle+stepping/no-stumble,bullet,3,DS,0.05,180,20,0.1,fell,pelvis_low,2.875,2.875,3,0.25,0.1,0.2,0.05,-0.0875,,"
+      "3,1,4774.5,1.64,-0.05",
+      "3,ankle,bullet,2,DS,1e-05,90,1e+300,0.1,error,injected failure (test hook),,0,0,0,0,0,0,,,0,,,,",
+      "12,ankle,bullet,3,SS,0.05,-0,2.2250738585072014e-308,0.1,fell,contact_torso,1.1,1.1,0,1.25,0.5,0.125,0.0625,0,,"
+      "0,,,,",
   };
   for (const std::string& line : lines) {
     INFO(line);
@@ -134,9 +145,13 @@ TEST_CASE("a row read and written again is the same bytes", "[episode_record]") 
 }
 
 TEST_CASE("rows of the wrong shape are refused naming where and the column", "[episode_record]") {
-  CHECK(rejection("13,ankle,bullet,3") == "j.csv:9: expected 19 columns, got 4");
-  CHECK(rejection(line_of(fallen()) + ",") == "j.csv:9: expected 19 columns, got 20");
-  CHECK(rejection("") == "j.csv:9: expected 19 columns, got 1");
+  CHECK(rejection("13,ankle,bullet,3") == "j.csv:9: expected 25 columns, got 4");
+  CHECK(rejection(line_of(fallen()) + ",") == "j.csv:9: expected 25 columns, got 26");
+  CHECK(rejection("") == "j.csv:9: expected 25 columns, got 1");
+  const std::string before_indicators = line_of(fallen()).substr(0, line_of(fallen()).size() - 7);  // ",,0,,,," off
+  CHECK(rejection(before_indicators) ==
+        "j.csv:9: expected 25 columns, got 19 (a row of a dcmstress before the indicator "
+        "columns: run the campaign again, with --force)");
   CHECK(rejection(with_field(1, "hip")) == "j.csv:9: strategy 'hip' is not in the campaign");
   CHECK(rejection(with_field(1, "ankle+stepping")) == "j.csv:9: strategy 'ankle+stepping' is not in the campaign");
   CHECK(rejection(with_field(2, "mujoco")) == "j.csv:9: column engine: 'mujoco', but the campaign runs on 'bullet'");
@@ -151,7 +166,11 @@ TEST_CASE("rows of the wrong shape are refused naming where and the column", "[e
   CHECK(rejection(with_field(12, "")) == "j.csv:9: column end_time: '' is not a number");
   CHECK(rejection(with_field(13, "3.5")) == "j.csv:9: column steps_completed: '3.5' is not a number");
   CHECK(rejection(with_field(17, "0.1x")) == "j.csv:9: column max_touchdown_error: '0.1x' is not a number");
-  CHECK(rejection(line_of(fallen()) + "short") == "j.csv:9: column swing_touchdown_error_x: 'short' is not a number");
+  CHECK(rejection(with_field(18, "short")) == "j.csv:9: column swing_touchdown_error_x: 'short' is not a number");
+  CHECK(rejection(with_field(19, "later")) == "j.csv:9: column time_to_recover: 'later' is not a number");
+  CHECK(rejection(with_field(20, "")) == "j.csv:9: column recovery_steps: '' is not a number");
+  CHECK(rejection(with_field(20, "1.5")) == "j.csv:9: column recovery_steps: '1.5' is not a number");
+  CHECK(rejection(with_field(24, "edge")) == "j.csv:9: column min_cop_margin: 'edge' is not a number");
 }
 
 TEST_CASE("make_record copies the result and takes the largest touchdown error", "[episode_record]") {
@@ -169,6 +188,7 @@ TEST_CASE("make_record copies the result and takes the largest touchdown error",
   far.p_W_landed = Eigen::Vector3d(1.03, 0.96, 0.5);  // 0.05 m in xy; z does not count
   result.touchdowns = {near, far};
   result.swing_touchdown_error_x = -0.04;
+  result.indicators = {0.3, 2, 0.97, 512.5, 0.12, 0.004};
   const EpisodeRecord r = make_record(5, 1, {2, 0, 0.05, 90, 20, 0.1}, result);
   CHECK(r.index == 5);
   CHECK(r.strategy == 1);
@@ -183,6 +203,12 @@ TEST_CASE("make_record copies the result and takes the largest touchdown error",
   CHECK(r.max_step_adjustment == 0.05);
   CHECK(r.max_touchdown_error == Approx(0.05));
   CHECK(r.swing_touchdown_error_x == -0.04);
+  CHECK(r.indicators.time_to_recover == 0.3);
+  CHECK(r.indicators.recovery_steps == 2);
+  CHECK(r.indicators.peak_torque_fraction == 0.97);
+  CHECK(r.indicators.joint_work == 512.5);
+  CHECK(r.indicators.max_torso_tilt == 0.12);
+  CHECK(r.indicators.min_cop_margin == 0.004);
 }
 
 TEST_CASE("make_record turns a non-finite metric into outcome error naming it", "[episode_record]") {
@@ -223,10 +249,17 @@ TEST_CASE("make_record turns a non-finite metric into outcome error naming it", 
   CHECK(touchdown.outcome == Outcome::Error);
   CHECK(touchdown.reason == "non-finite touchdown error");
   CHECK(touchdown.max_touchdown_error == 0.0);
+  const EpisodeRecord work = flagged([&](EpisodeResult& r) { r.indicators.joint_work = inf; });
+  CHECK(work.outcome == Outcome::Error);
+  CHECK(work.reason == "non-finite joint_work");
+  CHECK(work.indicators.joint_work == 0.0);
+  CHECK(flagged([&](EpisodeResult& r) { r.indicators.min_cop_margin = nan; }).reason == "non-finite min_cop_margin");
+  CHECK(flagged([&](EpisodeResult& r) { r.indicators.time_to_recover = nan; }).reason == "non-finite time_to_recover");
   // Every written field stays a number: the row reads back.
   const EpisodeRecord back = parse_episodes_csv_row(kSpec, line_of(dcm), "j.csv:2");
   CHECK(back.outcome == Outcome::Error);
   CHECK(back.reason == "non-finite max_dcm_error");
+  CHECK(parse_episodes_csv_row(kSpec, line_of(work), "j.csv:3").indicators.joint_work == 0.0);
 }
 
 TEST_CASE("make_record turns a NaN touchdown error into outcome error", "[episode_record]") {
@@ -256,7 +289,23 @@ TEST_CASE("reasons lose their commas, quotes and line breaks", "[episode_record]
   CHECK(e.strategy == 1);
   for (const EpisodeRecord& record : {r, e}) {
     const std::string line = line_of(record);
-    CHECK(std::count(line.begin(), line.end(), ',') == 18);
+    CHECK(std::count(line.begin(), line.end(), ',') == 24);
     check_same(parse_episodes_csv_row(kSpec, line, "j.csv:2"), record);
   }
+}
+
+TEST_CASE("the indicators are named, found by name and read from a record", "[episode_record]") {
+  std::vector<std::string> names;
+  for (const Indicator& i : indicators()) names.emplace_back(i.name);
+  CHECK(names == std::vector<std::string>{"max_step_adjustment", "time_to_recover", "recovery_steps",
+                                          "peak_torque_fraction", "joint_work", "max_torso_tilt", "min_cop_margin"});
+  CHECK_FALSE(find_indicator("work"));
+  EpisodeRecord r = fallen();
+  r.indicators = {std::nullopt, 3, 0.5, 42.0, 0.25, -0.01};
+  CHECK(find_indicator("max_step_adjustment")->value(r) == 5e-324);
+  CHECK_FALSE(find_indicator("time_to_recover")->value(r));
+  CHECK(find_indicator("recovery_steps")->value(r) == 3.0);
+  CHECK(find_indicator("joint_work")->value(r) == 42.0);
+  CHECK(std::string(find_indicator("joint_work")->unit) == "J");
+  CHECK(find_indicator("min_cop_margin")->value(r) == -0.01);
 }

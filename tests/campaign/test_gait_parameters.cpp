@@ -192,7 +192,8 @@ TEST_CASE("gait lists combine with the other lists; their columns come after the
   CHECK(episodes_csv_header(spec) ==
         "index,strategy,engine,push.step,push.phase,push.offset,push.direction_deg,push.impulse,push.duration,"
         "gait.step_length,gait.t_ss,outcome,reason,fall_time,end_time,steps_completed,max_dcm_error,rms_dcm_error,"
-        "max_step_adjustment,max_touchdown_error,swing_touchdown_error_x\n");
+        "max_step_adjustment,max_touchdown_error,swing_touchdown_error_x,time_to_recover,recovery_steps,"
+        "peak_torque_fraction,joint_work,max_torso_tilt,min_cop_margin\n");
   // the last list varies fastest, after the samples: t_ss, then step_length, then the direction
   const auto at = [&](std::size_t c, std::size_t k) { return case_values(spec, c)[k]; };
   CHECK(at(0, 7) == 0.4);

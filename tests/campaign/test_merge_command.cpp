@@ -140,7 +140,8 @@ TEST_CASE("an episode that differs between folders, or a bad journal row, is ref
   const fs::path a = shard_folder("clash-a", {row(0), row(2)});
   const fs::path b = shard_folder("clash-b", {row(1), row(2, Outcome::Fell), row(3)});
   CHECK(refusal({a, b}) == b.string() + "/journal.csv: episode 2 differs from the same episode in another folder");
-  const fs::path c = shard_folder("clash-c", {row(1), "3,hip,bullet,3,SS,0.05,180,20,0.1,fell,x,,1,0,0,0,0,0,\n"});
+  const fs::path c =
+      shard_folder("clash-c", {row(1), "3,hip,bullet,3,SS,0.05,180,20,0.1,fell,x,,1,0,0,0,0,0,,,0,,,,\n"});
   CHECK(refusal({a, c}) == (c / "journal.csv").string() + ":3: strategy 'hip' is not in the campaign");
 }
 
@@ -149,7 +150,7 @@ TEST_CASE("missing episodes are refused with the count and the first one missing
   CHECK(refusal({a}) ==
         "the folders hold 2 of the 4 episodes (first missing: 1); merge every shard, each run to its end");
   const fs::path b =
-      shard_folder("part-b", {row(1), "3,ankle+stepping,bullet,3,SS,0.05,180,20,0.1,fell,x,,1,0,0,0,0,0,"});
+      shard_folder("part-b", {row(1), "3,ankle+stepping,bullet,3,SS,0.05,180,20,0.1,fell,x,,1,0,0,0,0,0,,,0,,,,"});
   CHECK(refusal({a, b}) ==
         "the folders hold 3 of the 4 episodes (first missing: 3); merge every shard, each run to its end");
 }
@@ -157,7 +158,7 @@ TEST_CASE("missing episodes are refused with the count and the first one missing
 TEST_CASE("an episode index outside the campaign is refused", "[merge_command]") {
   const fs::path a = shard_folder("range-a", {row(0), row(2)});
   const fs::path b =
-      shard_folder("range-b", {row(1), "9,ankle+stepping,bullet,3,SS,0.05,180,20,0.1,fell,x,,1,0,0,0,0,0,\n"});
+      shard_folder("range-b", {row(1), "9,ankle+stepping,bullet,3,SS,0.05,180,20,0.1,fell,x,,1,0,0,0,0,0,,,0,,,,\n"});
   const fs::path out = fresh_out("range-out");
   std::ostringstream report;
   CHECK_THROWS_AS(merge_command({a, b}, out, false, report), dcmstress::InputError);

@@ -25,3 +25,9 @@ endforeach()
 dcmstress_test(test_episode_reduced_episode SOURCES test_reduced_episode.cpp
   LIBS dcmstress::episode dcmstress::test_toro LABELS unit)
 target_include_directories(test_episode_reduced_episode PRIVATE ${PROJECT_SOURCE_DIR}/lib/episode/src)
+# The meters of both episode runners: private to lib/episode.
+dcmstress_test(test_episode_episode_meter SOURCES test_episode_meter.cpp LIBS dcmstress::episode LABELS unit)
+target_include_directories(test_episode_episode_meter PRIVATE ${PROJECT_SOURCE_DIR}/lib/episode/src)
+dcmstress_test(test_episode_body_meter SOURCES test_body_meter.cpp
+  LIBS dcmstress::episode dcmstress::test_toro dcmstress::test_allocation_counter LABELS unit)
+target_include_directories(test_episode_body_meter PRIVATE ${PROJECT_SOURCE_DIR}/lib/episode/src)

@@ -1,7 +1,7 @@
 // Integration tests (ctest label `sim`): the push of the seed paper's Fig. 5
 // (0.05 s into a right-stance single support, lasting 0.1 s, 0.15 m steps at
 // T_SS/T_DS = 0.5/0.1 s) at impulses where the ankle strategy alone falls and
-// ankle + stepping recovers.
+// ankle + stepping recovers, and the indicators that tell the two apart.
 
 #include <catch2/catch.hpp>
 
@@ -37,6 +37,21 @@ void check_stepping_saves(double direction_deg, double impulse) {
   CHECK(stepping.outcome == Outcome::Recovered);
   CHECK(stepping.max_step_adjustment > 0.1);
   CHECK(ankle.max_step_adjustment == 0.0);
+  // The indicators: the recovery took moved footsteps and some time; the fall
+  // tilted the torso far more than the recovery did and has no time to recover.
+  const episode::Indicators& saved = stepping.indicators;
+  CHECK(saved.recovery_steps >= 1);
+  CHECK(ankle.indicators.recovery_steps == 0);
+  REQUIRE(saved.time_to_recover);
+  CHECK(*saved.time_to_recover > 0.1);
+  CHECK(*saved.time_to_recover < stepping.end_time);
+  CHECK_FALSE(ankle.indicators.time_to_recover);
+  CHECK(*saved.max_torso_tilt < *ankle.indicators.max_torso_tilt);
+  CHECK(*saved.max_torso_tilt < 0.5);
+  CHECK(*saved.joint_work > 100.0);
+  CHECK(*saved.peak_torque_fraction > 0.2);
+  CHECK(*saved.peak_torque_fraction <= 1.0);
+  CHECK(*saved.min_cop_margin > -0.01);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dcmstress/campaign/campaign_plan.hpp"
+#include "dcmstress/campaign/indicator_table.hpp"
 #include "dcmstress/campaign/paired_comparison.hpp"
 #include "dcmstress/campaign/recovery_table.hpp"
 #include "dcmstress/control/strategy.hpp"
@@ -117,14 +118,15 @@ std::string resolved_campaign_json(const CampaignSpec& spec) {
   }
   for (const Parameter& p : spec.parameters) j["parameters"][p.name] = source_json(p);
   j["table"] = {{"x", spec.x.parameter}, {"x_edges", spec.x.edges}, {"y", spec.y.parameter}, {"y_edges", spec.y.edges}};
+  if (!spec.indicators.empty()) j["table"]["indicators"] = spec.indicators;
   return j.dump(2) + "\n";
 }
 
 const executor::ResultFiles& result_files() {
   static const executor::ResultFiles files{
-      {"campaign.toml", "campaign.json", "manifest.json", "journal.csv", "episodes.csv", "recovery.csv", "summary.json",
-       "report.md", "max_push_journal.csv", "max_push.csv", "max_push_summary.csv", "max_push.svg", "curve_journal.csv",
-       "curves.csv", "curve_ratios.csv", "curve_summary.json"},
+      {"campaign.toml", "campaign.json", "manifest.json", "journal.csv", "episodes.csv", "recovery.csv",
+       "indicators.csv", "summary.json", "report.md", "max_push_journal.csv", "max_push.csv", "max_push_summary.csv",
+       "max_push.svg", "curve_journal.csv", "curves.csv", "curve_ratios.csv", "curve_summary.json"},
       {"recovery_", "difference_", "curve"}};
   return files;
 }
@@ -186,12 +188,15 @@ void write_results(const fs::path& out, const CampaignSpec& spec, std::vector<Ep
 
   const RecoveryTable table = recovery_table(spec, records);
   io::write_file_atomically(out / "recovery.csv", recovery_csv(spec, table));
+  const std::vector<IndicatorTable> indicators = indicator_tables(spec, table, records);
+  io::write_file_atomically(out / "indicators.csv", indicators_csv(spec, table, indicators));
   nlohmann::json summary{{"episodes", records.size()},
                          {"engine", sim::engine_name(spec.base.engine)},
                          {"table", {{"x", spec.x.parameter}, {"y", spec.y.parameter}}},
                          {"strategies", strategy_totals(spec, table)}};
   const std::vector<PairedComparison> paired = paired_comparisons(spec, table, records);
   if (!paired.empty()) summary["paired"] = paired_json(spec, table, paired);
+  summary["indicators"] = indicators_json(spec, indicators);
   io::write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
 
   std::string report = "# Campaign report\n\n" + std::to_string(records.size()) + " episodes on " +
@@ -199,7 +204,7 @@ void write_results(const fs::path& out, const CampaignSpec& spec, std::vector<Ep
                        "; recovery rate [Wilson 95 % interval] (n) per bin of " + spec.y.parameter + " (rows) and " +
                        spec.x.parameter + " (columns); `error` episodes are left out of n.\n\n" +
                        recovery_markdown(spec, table);
-  report += paired_markdown(spec, table, paired) + "## Plots\n\n";
+  report += paired_markdown(spec, table, paired) + indicators_markdown(spec, table, indicators) + "## Plots\n\n";
   for (std::size_t s = 0; s < spec.strategies.size(); ++s) {
     io::HeatMap m = heat_map(spec, table, "Recovery rate, " + control::strategy_name(spec.strategies[s]));
     m.values = rates(table, s);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dcmstress/campaign/campaign_document.hpp"
+#include "dcmstress/campaign/episode_record.hpp"
 #include "dcmstress/episode/episode_tables.hpp"
 #include "dcmstress/episode/episode_toml.hpp"
 #include "dcmstress/input_error.hpp"
@@ -156,6 +157,21 @@ void require_single_timing(const io::StrictTomlTable& t, const std::vector<Param
   }
 }
 
+/// [table] indicators: names of episodes.csv's indicators, each once.
+std::vector<std::string> read_indicators(io::StrictTomlTable& table) {
+  std::vector<std::string> names = table.strings("indicators", 1);
+  std::string allowed;
+  for (const Indicator& i : indicators()) allowed += (allowed.empty() ? "" : ", ") + std::string(i.name);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (!find_indicator(names[k]))
+      table.error("indicators", "'" + names[k] + "' is not an indicator (allowed: " + allowed + ")");
+    if (std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(k), names[k]) !=
+        names.begin() + static_cast<std::ptrdiff_t>(k))
+      table.error("indicators", "'" + names[k] + "' is named twice");
+  }
+  return names;
+}
+
 }  // namespace
 
 CampaignSpec read_campaign_document(const toml::table& document, const std::filesystem::path& file,
@@ -232,9 +248,10 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
   const std::string x_default = prefix ? prefix + std::string("direction_deg") : std::string();
   const std::string y_default = prefix ? prefix + std::string("impulse") : std::string();
   if (root.has("table")) {
-    io::StrictTomlTable table = root.table("table", {"x", "y", "x_edges", "y_edges"});
+    io::StrictTomlTable table = root.table("table", {"x", "y", "x_edges", "y_edges", "indicators"});
     spec.x = read_axis(table, "x", "x_edges", x_default, spec.parameters);
     spec.y = read_axis(table, "y", "y_edges", y_default, spec.parameters);
+    if (table.has("indicators")) spec.indicators = read_indicators(table);
   } else if (!max_push && prefix) {  // max-push has no tables
     spec.x.parameter = x_default;
     spec.y.parameter = y_default;

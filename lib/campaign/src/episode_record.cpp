@@ -1,7 +1,9 @@
 #include "dcmstress/campaign/episode_record.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "dcmstress/campaign/campaign_plan.hpp"
 #include "dcmstress/control/strategy.hpp"
@@ -14,8 +16,29 @@ namespace {
 
 constexpr std::string_view kMetricColumns =
     "outcome,reason,fall_time,end_time,steps_completed,max_dcm_error,rms_dcm_error,max_step_adjustment,"
-    "max_touchdown_error,swing_touchdown_error_x";
-constexpr std::size_t kMetricCount = 10;
+    "max_touchdown_error,swing_touchdown_error_x,time_to_recover,recovery_steps,peak_torque_fraction,joint_work,"
+    "max_torso_tilt,min_cop_margin";
+constexpr std::size_t kMetricCount = 16;
+constexpr std::size_t kIndicatorColumns = 6;  // time_to_recover ... min_cop_margin
+
+/// The optional indicators in column order, as members of episode::Indicators.
+constexpr std::array<std::pair<const char*, std::optional<double> episode::Indicators::*>, 5> kOptionalIndicators{{
+    {"time_to_recover", &episode::Indicators::time_to_recover},
+    {"peak_torque_fraction", &episode::Indicators::peak_torque_fraction},
+    {"joint_work", &episode::Indicators::joint_work},
+    {"max_torso_tilt", &episode::Indicators::max_torso_tilt},
+    {"min_cop_margin", &episode::Indicators::min_cop_margin},
+}};
+
+constexpr std::array<Indicator, 7> kIndicators{{
+    {"max_step_adjustment", "m", [](const EpisodeRecord& r) -> std::optional<double> { return r.max_step_adjustment; }},
+    {"time_to_recover", "s", [](const EpisodeRecord& r) { return r.indicators.time_to_recover; }},
+    {"recovery_steps", "", [](const EpisodeRecord& r) -> std::optional<double> { return r.indicators.recovery_steps; }},
+    {"peak_torque_fraction", "", [](const EpisodeRecord& r) { return r.indicators.peak_torque_fraction; }},
+    {"joint_work", "J", [](const EpisodeRecord& r) { return r.indicators.joint_work; }},
+    {"max_torso_tilt", "rad", [](const EpisodeRecord& r) { return r.indicators.max_torso_tilt; }},
+    {"min_cop_margin", "m", [](const EpisodeRecord& r) { return r.indicators.min_cop_margin; }},
+}};
 
 template <typename T>
 T parse_number(std::string_view text, const std::string& where, std::string_view column) {
@@ -33,7 +56,19 @@ double finite_or_flag(double value, EpisodeRecord& record, const char* what) {
   return 0.0;
 }
 
+std::string optional_text(const std::optional<double>& value) {
+  return value ? io::round_trip_text(*value) : std::string();
+}
+
 }  // namespace
+
+std::span<const Indicator> indicators() noexcept { return kIndicators; }
+
+const Indicator* find_indicator(std::string_view name) {
+  for (const Indicator& i : kIndicators)
+    if (name == i.name) return &i;
+  return nullptr;
+}
 
 EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<double> values,
                           const episode::EpisodeResult& result) {
@@ -53,6 +88,9 @@ EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<d
   r.max_touchdown_error = finite_or_flag(touchdown, r, "touchdown error");
   if (result.swing_touchdown_error_x)
     r.swing_touchdown_error_x = finite_or_flag(*result.swing_touchdown_error_x, r, "swing touchdown error");
+  r.indicators.recovery_steps = result.indicators.recovery_steps;
+  for (const auto& [name, member] : kOptionalIndicators)
+    if (const std::optional<double>& v = result.indicators.*member) r.indicators.*member = finite_or_flag(*v, r, name);
   return r;
 }
 
@@ -95,7 +133,11 @@ std::string episodes_csv_row(const CampaignSpec& spec, const EpisodeRecord& r) {
   field(std::to_string(r.steps_completed));
   for (double m : {r.max_dcm_error, r.rms_dcm_error, r.max_step_adjustment, r.max_touchdown_error})
     field(io::round_trip_text(m));
-  field(r.swing_touchdown_error_x ? io::round_trip_text(*r.swing_touchdown_error_x) : std::string());
+  field(optional_text(r.swing_touchdown_error_x));
+  field(optional_text(r.indicators.time_to_recover));
+  field(std::to_string(r.indicators.recovery_steps));
+  for (std::size_t k = 1; k < kOptionalIndicators.size(); ++k)
+    field(optional_text(r.indicators.*kOptionalIndicators[k].second));
   row += '\n';
   return row;
 }
@@ -106,7 +148,10 @@ EpisodeRecord parse_episodes_csv_row(const CampaignSpec& spec, std::string_view 
   constexpr std::size_t kFirstParameter = 3;  // after index, strategy, engine
   if (f.size() != kFirstParameter + n_params + kMetricCount)
     throw InputError(where + ": expected " + std::to_string(kFirstParameter + n_params + kMetricCount) +
-                     " columns, got " + std::to_string(f.size()));
+                     " columns, got " + std::to_string(f.size()) +
+                     (f.size() == kFirstParameter + n_params + kMetricCount - kIndicatorColumns
+                          ? " (a row of a dcmstress before the indicator columns: run the campaign again, with --force)"
+                          : ""));
   EpisodeRecord r;
   r.index = parse_number<std::size_t>(f[0], where, "index");
   if (r.index >= episode_count(spec))
@@ -146,6 +191,16 @@ EpisodeRecord parse_episodes_csv_row(const CampaignSpec& spec, std::string_view 
   r.max_step_adjustment = parse_number<double>(f[m + 7], where, "max_step_adjustment");
   r.max_touchdown_error = parse_number<double>(f[m + 8], where, "max_touchdown_error");
   if (!f[m + 9].empty()) r.swing_touchdown_error_x = parse_number<double>(f[m + 9], where, "swing_touchdown_error_x");
+  const auto optional = [&](std::size_t column, const char* name) -> std::optional<double> {
+    if (f[column].empty()) return std::nullopt;
+    return parse_number<double>(f[column], where, name);
+  };
+  r.indicators.time_to_recover = optional(m + 10, "time_to_recover");
+  r.indicators.recovery_steps = parse_number<int>(f[m + 11], where, "recovery_steps");
+  for (std::size_t k = 1; k < kOptionalIndicators.size(); ++k) {
+    const auto& [name, member] = kOptionalIndicators[k];
+    r.indicators.*member = optional(m + 11 + k, name);
+  }
   return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "dcmstress/campaign/campaign_plan.hpp"
@@ -55,6 +56,16 @@ void JournalCheck::check(const EpisodeRecord& r, const std::string& where) {
   if (r.swing_touchdown_error_x && !std::isfinite(*r.swing_touchdown_error_x))
     throw InputError(where + ": column swing_touchdown_error_x: " + io::round_trip_text(*r.swing_touchdown_error_x) +
                      " is not finite" + std::string(kFix));
+  const episode::Indicators& in = r.indicators;
+  for (const auto& [value, column] : {std::pair{in.time_to_recover, "time_to_recover"},
+                                      {in.peak_torque_fraction, "peak_torque_fraction"},
+                                      {in.joint_work, "joint_work"},
+                                      {in.max_torso_tilt, "max_torso_tilt"}})
+    if (value) check_metric(*value, column, where);
+  if (in.recovery_steps < 0) check_metric(in.recovery_steps, "recovery_steps", where);
+  if (in.min_cop_margin && !std::isfinite(*in.min_cop_margin))
+    throw InputError(where + ": column min_cop_margin: " + io::round_trip_text(*in.min_cop_margin) + " is not finite" +
+                     std::string(kFix));
 }
 
 }  // namespace dcmstress::campaign

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <set>
 
@@ -41,11 +40,9 @@ std::size_t bin_of(const std::vector<Bin>& bins, double value) {
   return bins.size();
 }
 
-std::string fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-  return buffer;
-}
+std::string fixed(double value, int digits) { return io::fixed_text(value, digits); }
+
+}  // namespace
 
 std::string bin_text(const Bin& bin, bool last) {
   if (std::isinf(bin.low)) return "all";
@@ -55,8 +52,6 @@ std::string bin_text(const Bin& bin, bool last) {
   text += last ? ']' : ')';
   return text;
 }
-
-}  // namespace
 
 std::optional<std::pair<std::size_t, std::size_t>> record_bin(const CampaignSpec& spec, const RecoveryTable& table,
                                                               const EpisodeRecord& r) {

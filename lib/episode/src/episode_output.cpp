@@ -26,6 +26,13 @@ nlohmann::json summary_json(const EpisodeSpec& spec, const EpisodeResult& r) {
   j["rms_dcm_error"] = r.rms_dcm_error;
   j["max_step_adjustment"] = r.max_step_adjustment;
   if (r.swing_touchdown_error_x) j["swing_touchdown_error_x"] = *r.swing_touchdown_error_x;
+  const auto optional = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
+  const Indicators& in = r.indicators;
+  j["indicators"] = {
+      {"time_to_recover", optional(in.time_to_recover)}, {"recovery_steps", in.recovery_steps},
+      {"max_step_adjustment", r.max_step_adjustment},    {"peak_torque_fraction", optional(in.peak_torque_fraction)},
+      {"joint_work", optional(in.joint_work)},           {"max_torso_tilt", optional(in.max_torso_tilt)},
+      {"min_cop_margin", optional(in.min_cop_margin)}};
   j["touchdown_errors"] = nlohmann::json::array();
   j["touchdowns"] = nlohmann::json::array();
   for (const TouchdownRecord& td : r.touchdowns) {

@@ -5,7 +5,9 @@
 #include <exception>
 #include <string>
 
+#include "body_meter.hpp"
 #include "dcmstress/sim/simulator.hpp"
+#include "episode_meter.hpp"
 #include "episode_rules.hpp"
 #include "run_reduced_episode.hpp"
 
@@ -49,12 +51,11 @@ EpisodeResult run_episode(const robot::RobotAssets& robot, const EpisodeSpec& sp
   control::WalkingController controller(robot.model, config, plan, robot.q_nominal);
 
   const Judgement judge = judgement(spec, timeline, last_perturbation_end);
-  double t_over_bound = 0.0;  // s, last time |xi - xi_plan| exceeded the bound
+  EpisodeMeter meter(spec, timeline);
+  BodyMeter body(robot);
 
   if (observer) observer->on_start(timeline);
   EpisodeResult result;
-  double sum_e2 = 0.0;
-  long n_e = 0;
   try {
     for (;;) {
       const sim::RobotState state = sim.sense();
@@ -68,18 +69,7 @@ EpisodeResult run_episode(const robot::RobotAssets& robot, const EpisodeSpec& sp
         result.end_time = t;
         break;
       }
-      const double e = (log.xi_W - log.xi_W_ref).head<2>().norm();
-      if ((log.xi_W - log.xi_W_plan).head<2>().norm() > spec.termination.dcm_error_bound) t_over_bound = t;
-      result.max_dcm_error = std::max(result.max_dcm_error, e);
-      if (t >= timeline.walk_start && t <= timeline.walk_end) {
-        sum_e2 += e * e;
-        ++n_e;
-      }
-      result.max_step_adjustment = std::max(result.max_step_adjustment, log.dp.norm());
-      if (const auto& td = controller.pipeline_output().touchdown) {
-        result.touchdowns.push_back({td->footstep, t, td->p_W_target, td->p_W_landed, td->yaw_target, td->yaw_landed});
-        ++result.steps_completed;
-      }
+      meter.tick(t, log.xi_W, log.xi_W_ref, log.xi_W_plan, log.dp, controller.pipeline_output().touchdown, result);
       if (observer) {
         TickRecord record;
         record.t = t;
@@ -91,12 +81,13 @@ EpisodeResult run_episode(const robot::RobotAssets& robot, const EpisodeSpec& sp
         observer->on_tick(record);
       }
       if (t >= judge.t) {
-        const bool settled = t - t_over_bound >= spec.termination.hold_time;
+        const bool settled = meter.settled(t);
         result.outcome = settled ? Outcome::Recovered : Outcome::Fell;
         result.reason = settled ? judge.reason : "dcm_error";
         result.end_time = t;
         break;
       }
+      body.tick(log, state, tau, sim_config.dt);
       sim.set_joint_torques(tau);
       sim.step();
       if (const auto& fall = sim.fall()) {
@@ -109,7 +100,8 @@ EpisodeResult run_episode(const robot::RobotAssets& robot, const EpisodeSpec& sp
     result.reason = e.what();
     result.end_time = sim.time();
   }
-  result.rms_dcm_error = n_e > 0 ? std::sqrt(sum_e2 / static_cast<double>(n_e)) : 0.0;
+  meter.finish(result);
+  body.finish(result);
   result.swing_touchdown_error_x = swing_touchdown_error_x(spec, result);
   return result;
 }

@@ -16,6 +16,7 @@
 #include "dcmstress/episode/engine_support.hpp"
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/sim/lip_world.hpp"
+#include "episode_meter.hpp"
 #include "episode_rules.hpp"
 #include "lip_model.hpp"
 
@@ -101,15 +102,13 @@ EpisodeResult run_reduced_episode(const robot::RobotAssets& robot, const Episode
   }
 
   const Judgement judge = judgement(spec, timeline, last_perturbation_end);
-  double t_over_bound = 0.0;  // s, last time |xi - xi_plan| exceeded the bound
+  EpisodeMeter meter(spec, timeline);
 
   control::TickLog log;
   sim::RobotState state;
   state.feet.resize(2);
   if (observer) observer->on_start(timeline);
   EpisodeResult result;
-  double sum_e2 = 0.0;
-  long n_e = 0;
   std::optional<dcm::Phase> last_phase;
   try {
     for (;;) {
@@ -161,22 +160,11 @@ EpisodeResult run_reduced_episode(const robot::RobotAssets& robot, const Episode
       const Eigen::Vector3d v_W_next = v_W_cmd + (pipeline.reference_at(t_walk + dt).v_W - out.reference.v_W);
       world.set_vrp_command(v_W_cmd, v_W_next);
 
-      const double e = (xi_W - out.reference.xi_W).head<2>().norm();
-      if ((xi_W - out.planned.xi_W).head<2>().norm() > spec.termination.dcm_error_bound) t_over_bound = t;
-      result.max_dcm_error = std::max(result.max_dcm_error, e);
-      if (t >= timeline.walk_start && t <= timeline.walk_end) {
-        sum_e2 += e * e;
-        ++n_e;
-      }
       const Eigen::Vector2d dp =
           out.adjustment && out.adjustment->adjusted_footstep
               ? Eigen::Vector2d((out.adjustment->p_W_adjusted - out.adjustment->p_W_nominal).head<2>())
               : Eigen::Vector2d::Zero();
-      result.max_step_adjustment = std::max(result.max_step_adjustment, dp.norm());
-      if (const auto& td = out.touchdown) {
-        result.touchdowns.push_back({td->footstep, t, td->p_W_target, td->p_W_landed, td->yaw_target, td->yaw_landed});
-        ++result.steps_completed;
-      }
+      meter.tick(t, xi_W, out.reference.xi_W, out.planned.xi_W, dp, out.touchdown, result);
       if (observer) {
         log.t = t_walk;
         log.phase = out.phase;
@@ -202,7 +190,7 @@ EpisodeResult run_reduced_episode(const robot::RobotAssets& robot, const Episode
         observer->on_tick(record);
       }
       if (t >= judge.t) {
-        const bool settled = t - t_over_bound >= spec.termination.hold_time;
+        const bool settled = meter.settled(t);
         result.outcome = settled ? Outcome::Recovered : Outcome::Fell;
         result.reason = settled ? judge.reason : "dcm_error";
         result.end_time = t;
@@ -219,7 +207,7 @@ EpisodeResult run_reduced_episode(const robot::RobotAssets& robot, const Episode
     result.reason = e.what();
     result.end_time = world.time();
   }
-  result.rms_dcm_error = n_e > 0 ? std::sqrt(sum_e2 / static_cast<double>(n_e)) : 0.0;
+  meter.finish(result);
   result.swing_touchdown_error_x = swing_touchdown_error_x(spec, result);
   return result;
 }

@@ -1,6 +1,7 @@
 #include "dcmstress/io/csv_fields.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace dcmstress::io {
 
@@ -25,6 +26,12 @@ std::string round_trip_text(double value) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   return std::string(buffer, result.ptr);
+}
+
+std::string fixed_text(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+  return buffer;
 }
 
 }  // namespace dcmstress::io

@@ -78,6 +78,8 @@ struct CampaignSpec {
   std::size_t samples = 1;            ///< draws of the distributions per combination of the lists
   std::vector<Parameter> parameters;  ///< in column order: the push's, the swing disturbance's, the gait's
   TableAxis x, y;
+  /// Indicators (EpisodeRecord columns) aggregated per bin besides the rate.
+  std::vector<std::string> indicators;
 };
 
 }  // namespace dcmstress::campaign

@@ -4,12 +4,14 @@
 /// line of the journal): index, strategy, every parameter, outcome, reason,
 /// fall_time (empty if none), end_time, steps_completed, max_dcm_error,
 /// rms_dcm_error, max_step_adjustment, max_touchdown_error,
-/// swing_touchdown_error_x (empty if none) (s, m). Numbers
+/// swing_touchdown_error_x (empty if none) (s, m), then the indicators
+/// (episode::Indicators; kIndicators names them, empty where none). Numbers
 /// are the shortest decimals that read back exactly, so a row parsed and
 /// written again is byte-identical.
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,7 +35,23 @@ struct EpisodeRecord {
   double max_step_adjustment = 0.0;               ///< m
   double max_touchdown_error = 0.0;               ///< m, over the touchdowns
   std::optional<double> swing_touchdown_error_x;  ///< m, episode::EpisodeResult::swing_touchdown_error_x
+  episode::Indicators indicators;
 };
+
+/// An indicator of episodes.csv that tables may aggregate (median and quartiles).
+struct Indicator {
+  const char* name;  ///< its column
+  const char* unit;  ///< SI, "" for a ratio or a count
+  /// Its value in a record, if the record has one.
+  std::optional<double> (*value)(const EpisodeRecord& record);
+};
+
+/// The indicators: max_step_adjustment (a metric column), then the columns
+/// after swing_touchdown_error_x in order: time_to_recover, recovery_steps,
+/// peak_torque_fraction, joint_work, max_torso_tilt, min_cop_margin.
+std::span<const Indicator> indicators() noexcept;
+/// The indicator of that column name, if any.
+const Indicator* find_indicator(std::string_view name);
 
 /// The record of an episode's result.
 EpisodeRecord make_record(std::size_t index, std::size_t strategy, std::vector<double> values,

@@ -45,6 +45,9 @@ struct RecoveryTable {
 std::optional<std::pair<std::size_t, std::size_t>> record_bin(const CampaignSpec& spec, const RecoveryTable& table,
                                                               const EpisodeRecord& record);
 
+/// A bin as report.md names it: "all", a value, or "[low, high)" ("]" for the last).
+std::string bin_text(const Bin& bin, bool last);
+
 /// The table of a campaign's records (any order).
 RecoveryTable recovery_table(const CampaignSpec& spec, const std::vector<EpisodeRecord>& records);
 

@@ -30,6 +30,8 @@ struct TickLog {
   Eigen::Vector3d v_W_ref = Eigen::Vector3d::Zero();    ///< m, reference VRP
   Eigen::Vector3d v_W_cmd = Eigen::Vector3d::Zero();    ///< m, commanded VRP (eq. (10))
   std::array<Eigen::Vector3d, 2> p_W_sole{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< m
+  std::array<Eigen::Matrix3d, 2> R_W_sole{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
+  Eigen::Matrix3d R_W_torso = Eigen::Matrix3d::Identity();  ///< measured torso orientation
   std::array<Eigen::Vector3d, 2> f_W_foot{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< N, commanded
   Eigen::Vector2d dp = Eigen::Vector2d::Zero();  ///< m, footstep adjustment after clamping
   bool cmp_saturated = false;

@@ -42,6 +42,39 @@ struct TouchdownRecord {
   double yaw_error() const { return std::abs(control::wrap_angle(yaw_landed - yaw_target)); }  ///< rad
 };
 
+/// m: a footstep the stepping strategy moved farther than this is a recovery step.
+inline constexpr double kRecoveryStepAdjustment = 0.01;
+/// The CoP margin: a foot is in the support polygon when its normal force is
+/// at least kContactWeightFraction of the robot's weight, and a tick counts
+/// when the feet bear at least kLoadedWeightFraction of it.
+inline constexpr double kContactWeightFraction = 0.01;
+inline constexpr double kLoadedWeightFraction = 0.1;
+
+/// Performance indicators of an episode; those a reduced-model engine cannot
+/// give (joint torques and work, torso tilt, CoP margin) are none there.
+struct Indicators {
+  /// s, with a perturbation and outcome recovered: from the start of the
+  /// first perturbation until |xi - xi_plan| came back under the judgement's
+  /// bound for good (0 if it never left it).
+  std::optional<double> time_to_recover;
+  /// Touchdowns of footsteps the stepping strategy had moved by more than
+  /// kRecoveryStepAdjustment (at some tick since the touchdown before).
+  int recovery_steps = 0;
+  /// The largest |commanded joint torque| / its effort limit over the
+  /// episode (> 1: the simulator clamped it).
+  std::optional<double> peak_torque_fraction;
+  /// J, the mechanical work of the joints: the integral of sum |tau qdot|
+  /// over the episode, with the applied (clamped) torques.
+  std::optional<double> joint_work;
+  /// rad, the largest angle between the torso's z axis and the vertical.
+  std::optional<double> max_torso_tilt;
+  /// m, the smallest distance of the centre of pressure of the whole ground
+  /// reaction to the nearest edge of the support polygon (the convex hull of
+  /// the sole polygons in contact; < 0: outside); none if the feet never
+  /// bore the load for it.
+  std::optional<double> min_cop_margin;
+};
+
 struct EpisodeResult {
   Outcome outcome = Outcome::Error;
   std::string reason;                ///< fall reason, "walk_completed", "settled", "max_time", "dcm_error"
@@ -57,6 +90,7 @@ struct EpisodeResult {
   /// where it was sent, along the target's heading (< 0: short); none without
   /// a disturbance or when the robot fell before that touchdown.
   std::optional<double> swing_touchdown_error_x;
+  Indicators indicators;
 };
 
 }  // namespace dcmstress::episode

@@ -21,6 +21,9 @@ std::string clean_field(std::string text);
 /// The shortest decimal text that reads back as exactly `value`.
 std::string round_trip_text(double value);
 
+/// `value` with `digits` decimals (printf's %.*f), for tables a reader scans.
+std::string fixed_text(double value, int digits);
+
 /// The number `text` spells, the whole of it (no sign for unsigned types,
 /// no spaces); nothing if it is empty, has other characters or is out of range.
 template <typename T>
