@@ -6,6 +6,7 @@
 # lib/executor, lib/io and lib/stats.
 add_library(dcmstress_maxpush STATIC
   src/curve_journal.cpp
+  src/curve_nuisance.cpp
   src/curve_output.cpp
   src/curve_runner.cpp
   src/curve_search.cpp

@@ -11,5 +11,7 @@ dcmstress_test(test_maxpush_max_push_runner SOURCES test_max_push_runner.cpp
   LIBS dcmstress::maxpush dcmstress::test_cli dcmstress::test_toro LABELS unit)
 dcmstress_test(test_maxpush_curve_journal SOURCES test_curve_journal.cpp
   LIBS dcmstress::maxpush dcmstress::test_cli dcmstress::test_toro LABELS unit)
+dcmstress_test(test_maxpush_curve_nuisance SOURCES test_curve_nuisance.cpp
+  LIBS dcmstress::maxpush dcmstress::test_toro LABELS unit)
 dcmstress_cli_test(test_maxpush_cli SOURCES test_cli_max_push.cpp)
 dcmstress_cli_test(test_maxpush_cli_curve SOURCES test_cli_curve.cpp)

@@ -6,6 +6,7 @@
 #include <urdf_model/model.h>
 
 #include "dcmstress/campaign/counter_random.hpp"
+#include "dcmstress/campaign/parameter_distribution.hpp"
 #include "dcmstress/episode/engine_support.hpp"
 #include "dcmstress/episode/episode_timeline.hpp"
 #include "dcmstress/input_error.hpp"
@@ -13,18 +14,6 @@
 
 namespace dcmstress::campaign {
 namespace {
-
-double draw(const ParameterSource& source, bool integer, CounterRandom& random) {
-  if (const auto* u = std::get_if<Uniform>(&source)) {
-    if (integer) return std::min(u->max, std::floor(random.uniform(u->min, u->max + 1.0)));
-    return random.uniform(u->min, u->max);
-  }
-  const Normal& n = std::get<Normal>(source);
-  for (;;) {
-    const double x = n.mean + n.sd * random.normal();
-    if (x >= n.min && x <= n.max) return x;
-  }
-}
 
 void apply(episode::Perturbation& p, ParameterTarget target, double value) {
   switch (target) {
@@ -40,6 +29,18 @@ void apply(episode::Perturbation& p, ParameterTarget target, double value) {
 }
 
 }  // namespace
+
+double draw_value(const ParameterSource& source, bool integer, CounterRandom& random) {
+  if (const auto* u = std::get_if<Uniform>(&source)) {
+    if (integer) return std::min(u->max, std::floor(random.uniform(u->min, u->max + 1.0)));
+    return random.uniform(u->min, u->max);
+  }
+  const Normal& n = std::get<Normal>(source);
+  for (;;) {
+    const double x = n.mean + n.sd * random.normal();
+    if (x >= n.min && x <= n.max) return x;
+  }
+}
 
 std::string Parameter::format(double value) const {
   if (!labels.empty()) return labels.at(static_cast<std::size_t>(value));
@@ -67,7 +68,7 @@ std::vector<double> case_values(const CampaignSpec& spec, std::size_t case_index
   CounterRandom random(spec.seed, case_index);
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
     const Parameter& p = spec.parameters[k];
-    if (!p.is_list()) values[k] = draw(p.source, p.target == ParameterTarget::Step, random);
+    if (!p.is_list()) values[k] = draw_value(p.source, p.target == ParameterTarget::Step, random);
   }
   return values;
 }

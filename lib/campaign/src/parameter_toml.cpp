@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "dcmstress/campaign/parameter_distribution.hpp"
+
 namespace dcmstress::campaign {
 namespace {
 
@@ -91,6 +93,15 @@ ParameterSource read_source(io::StrictTomlTable& t, const std::string& key, cons
       return std::vector<double>{v};
     }
   }
+}
+
+ParameterSource read_parameter_distribution(io::StrictTomlTable& t, const std::string& key, double lower, double upper,
+                                            const char* unit, bool open_lower) {
+  if (t.type(key) != toml::node_type::table)
+    t.error(key, "expected a distribution { distribution = \"uniform\", min, max } or { distribution = \"normal\", "
+                 "mean, sd, min, max }");
+  io::StrictTomlTable d = t.table(key, {"distribution", "min", "max", "mean", "sd"});
+  return read_distribution(d, Range{lower, upper, unit, open_lower});
 }
 
 std::pair<double, double> span(const Parameter& p) {

@@ -13,6 +13,7 @@
 #include "dcmstress/io/text_file.hpp"
 #include "dcmstress/sim/engine_kind.hpp"
 #include "dcmstress/stats/quantile_ratio.hpp"
+#include "nuisance_json.hpp"
 
 namespace dcmstress::maxpush {
 namespace {
@@ -138,6 +139,7 @@ std::string summary_json(const MaxPushSpec& spec, const std::vector<CurveRow>& r
   nlohmann::json j;
   j["method"] = "curve";
   j["engine"] = engine_of(spec);
+  if (!spec.nuisances.empty()) j["nuisance"] = nuisances_json(spec.nuisances);  // else as before
   j["searches"] = nlohmann::json::array();
   for (const CurveRow& row : rows) {
     const CurveResult& r = row.result;
@@ -259,6 +261,13 @@ io::Figure curve_figure(const MaxPushSpec& spec, const CurveRow& row) {
   return f;
 }
 
+/// "; and drawn for every episode (...): ..." naming the nuisance distributions; empty without any.
+std::string nuisances_sentence(const MaxPushSpec& spec) {
+  std::string list;
+  for (const Nuisance& n : spec.nuisances) list += (list.empty() ? "" : "; ") + nuisance_text(n);
+  return list.empty() ? list : "; and drawn for every episode (a column each in curve_journal.csv): " + list;
+}
+
 }  // namespace
 
 std::string curves_csv_header() {
@@ -328,8 +337,8 @@ void write_curve_results(const fs::path& out, const MaxPushSpec& spec, const std
       io::round_trip_text(spec.range.tolerance) + " N s, then " + std::to_string(c.rounds) + " round(s) of " +
       std::to_string(c.levels) + " impulses x " + std::to_string(c.replicas) +
       " replicas around the transition; every episode's push offset jittered uniformly by -+" +
-      io::round_trip_text(c.offset_jitter) +
-      " s. A logistic model of P(fall | impulse) fitted by maximum likelihood to all of a search's episodes: J50 is "
+      io::round_trip_text(c.offset_jitter) + " s" + nuisances_sentence(spec) +
+      ". A logistic model of P(fall | impulse) fitted by maximum likelihood to all of a search's episodes: J50 is "
       "the impulse at which the robot falls with probability 1/2, J10 and J90 with 0.1 and 0.9; 95 % "
       "profile-likelihood intervals (`open`: the data do not bound that end). Censored: `above`/`below` (never / "
       "always fell), `separated` (every fall above every recovery: no slope to fit), `not increasing`. Fit flags: "

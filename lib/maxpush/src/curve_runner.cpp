@@ -21,7 +21,13 @@ using TrialKey = std::pair<std::size_t, std::size_t>;  // search, trial
 
 CurveRecord run_trial(const robot::RobotAssets& robot, const MaxPushSpec& spec, std::size_t index, double impulse,
                       std::size_t trial) {
-  CurveRecord record{index, trial, impulse, jittered_offset(spec, index, trial), episode::Outcome::Error, {}};
+  CurveRecord record{index,
+                     trial,
+                     impulse,
+                     jittered_offset(spec, index, trial),
+                     episode::Outcome::Error,
+                     {},
+                     nuisance_values(spec, index, trial)};
   try {
     const episode::EpisodeResult result = episode::run_episode(robot, curve_episode(spec, index, impulse, trial));
     record.outcome = result.outcome;
@@ -30,6 +36,25 @@ CurveRecord run_trial(const robot::RobotAssets& robot, const MaxPushSpec& spec, 
     record.reason = e.what();
   }
   return record;
+}
+
+/// Why a journalled trial is not this campaign's; empty if it is.
+std::string foreign_trial(const MaxPushSpec& spec, const CurveRecord& r, double impulse) {
+  const std::string trial = "search " + std::to_string(r.search) + " trial " + std::to_string(r.trial) + " was run ";
+  if (r.impulse != impulse)
+    return trial + "at " + io::round_trip_text(r.impulse) + " N s, this campaign's design asks for " +
+           io::round_trip_text(impulse) + " N s";
+  const auto drawn = [&](const std::string& what, double journalled, double value, const std::string& unit) {
+    return trial + "with " + what + io::round_trip_text(journalled) + unit + ", this campaign draws " +
+           io::round_trip_text(value) + unit;
+  };
+  if (const double offset = jittered_offset(spec, r.search, r.trial); r.offset != offset)
+    return drawn("the push offset ", r.offset, offset, " s");
+  const std::vector<double> values = nuisance_values(spec, r.search, r.trial);
+  for (std::size_t k = 0; k < values.size(); ++k)
+    if (r.nuisance.at(k) != values[k])
+      return drawn(spec.nuisances[k].name + " = ", r.nuisance[k], values[k], " " + spec.nuisances[k].unit);
+  return {};
 }
 
 }  // namespace
@@ -42,9 +67,23 @@ double jittered_offset(const MaxPushSpec& spec, std::size_t index, std::size_t t
   return offset + spec.curve.offset_jitter * (2.0 * u - 1.0);
 }
 
+std::vector<double> nuisance_values(const MaxPushSpec& spec, std::size_t index, std::size_t trial) {
+  std::vector<double> values;
+  for (const Nuisance& n : spec.nuisances) values.push_back(draw_nuisance(n, spec.campaign.seed, index, trial));
+  return values;
+}
+
+std::vector<std::string> nuisance_names(const MaxPushSpec& spec) {
+  std::vector<std::string> names;
+  for (const Nuisance& n : spec.nuisances) names.push_back(n.name);
+  return names;
+}
+
 episode::EpisodeSpec curve_episode(const MaxPushSpec& spec, std::size_t index, double impulse, std::size_t trial) {
   episode::EpisodeSpec episode = search_episode(spec, search_point(spec, index), impulse);
   episode.push->force.at.offset = jittered_offset(spec, index, trial);
+  const std::vector<double> values = nuisance_values(spec, index, trial);
+  for (std::size_t k = 0; k < values.size(); ++k) apply_nuisance(episode, spec.nuisances[k], values[k]);
   return episode;
 }
 
@@ -72,11 +111,8 @@ CurveReport run_curves(const robot::RobotAssets& robot, const MaxPushSpec& spec,
     const CurveTrialFn trial = [&](double impulse, std::size_t number) -> std::optional<bool> {
       episode::Outcome outcome;
       if (const auto it = journalled.find(TrialKey{index, number}); it != journalled.end()) {
-        if (it->second.impulse != impulse) {
-          fail(std::make_exception_ptr(InputError(
-              "curve_journal.csv: search " + std::to_string(index) + " trial " + std::to_string(number) +
-              " was run at " + io::round_trip_text(it->second.impulse) + " N s, this campaign's design asks for " +
-              io::round_trip_text(impulse) + " N s: not this campaign's journal")));
+        if (const std::string why = foreign_trial(spec, it->second, impulse); !why.empty()) {
+          fail(std::make_exception_ptr(InputError("curve_journal.csv: " + why + ": not this campaign's journal")));
           return std::nullopt;
         }
         outcome = it->second.outcome;

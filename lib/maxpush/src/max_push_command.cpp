@@ -70,7 +70,8 @@ void max_push_command(const MaxPushRequest& request, std::ostream& out) {
   // The journal of the spec's method, read (and checked) before anything is written.
   std::optional<MaxPushJournal> bisection_journal;
   std::optional<CurveJournal> curve_journal;
-  if (spec.method == SearchMethod::Curve) curve_journal.emplace(request.out / "curve_journal.csv", search_count(spec));
+  if (spec.method == SearchMethod::Curve)
+    curve_journal.emplace(request.out / "curve_journal.csv", search_count(spec), nuisance_names(spec));
   else bisection_journal.emplace(request.out / "max_push_journal.csv", search_count(spec));
   MaxPushRunInfo info;
   info.command = request.command_line;

@@ -12,6 +12,7 @@
 #include "dcmstress/io/svg_polar_plot.hpp"
 #include "dcmstress/io/text_file.hpp"
 #include "dcmstress/sim/engine_kind.hpp"
+#include "nuisance_json.hpp"
 
 namespace dcmstress::maxpush {
 namespace {
@@ -157,6 +158,7 @@ std::string resolved_max_push_json(const MaxPushSpec& spec) {
                           {"spread", spec.curve.spread},
                           {"offset_jitter", spec.curve.offset_jitter},
                           {"seed", spec.campaign.seed}});
+  if (!spec.nuisances.empty()) j["max_push"]["nuisance"] = nuisances_json(spec.nuisances);  // else as before
   for (const PushTiming& t : spec.timings)
     j["timings"].push_back({{"step", t.at.step},
                             {"support", support_text(t.at.support)},

@@ -70,20 +70,36 @@ void validate_max_push(const MaxPushSpec& spec, const robot::RobotAssets& robot,
     throw InputError(file + ": push.link: '" + base.push->link + "' is not a link of " + base.robot.string());
   const std::size_t footsteps = episode::episode_plan(robot, base).size();
   const double jitter = spec.method == SearchMethod::Curve ? spec.curve.offset_jitter : 0.0;
+  // The episode of timing t with the offset shifted, and a nuisance (if any) at a value.
+  const auto check = [&](std::size_t t, double shift, const Nuisance* nuisance, double value) {
+    episode::EpisodeSpec episode = search_episode(spec, SearchPoint{0, 0, t}, spec.range.min);
+    episode.push->force.at.offset += shift;
+    if (episode.push->force.at.offset < 0.0)
+      throw InputError("max_push.offset_jitter: the offset minus the jitter " + io::round_trip_text(jitter) +
+                       " s is before the phase starts");
+    if (nuisance) apply_nuisance(episode, *nuisance, value);
+    episode::episode_timeline(episode, footsteps);
+  };
   for (std::size_t t = 0; t < spec.timings.size(); ++t) {
+    const std::string timing = (spec.timings[t].campaign ? "the push timing (" : "the sampled timing (") +
+                               timing_text(spec.timings[t].at) + ")";
     try {
-      for (const double shift : {-jitter, jitter}) {  // the extremes of a curve's jittered offsets
-        episode::EpisodeSpec episode = search_episode(spec, SearchPoint{0, 0, t}, spec.range.min);
-        episode.push->force.at.offset += shift;
-        if (episode.push->force.at.offset < 0.0)
-          throw InputError("max_push.offset_jitter: the offset minus the jitter " + io::round_trip_text(jitter) +
-                           " s is before the phase starts");
-        episode::episode_timeline(episode, footsteps);
-      }
+      for (const double shift : {-jitter, jitter}) check(t, shift, nullptr, 0.0);  // the extremes of the jitter
     } catch (const InputError& e) {
-      throw InputError(file + ": " +
-                       (spec.timings[t].campaign ? "the push timing (" : "max_push: the sampled timing (") +
-                       timing_text(spec.timings[t].at) + "): " + e.what());
+      throw InputError(file + ": " + (spec.timings[t].campaign ? "" : "max_push: ") + timing + ": " + e.what());
+    }
+    // The timeline's rules involve one nuisance at a time (a phase's duration against the offset).
+    for (const Nuisance& n : spec.nuisances) {
+      const auto [lo, hi] = nuisance_bounds(n);
+      for (const double value : {lo, hi}) {
+        try {
+          for (const double shift : {-jitter, jitter}) check(t, shift, &n, value);
+        } catch (const InputError& e) {
+          throw InputError(n.where + ": at " + io::round_trip_text(value) + " " + n.unit + ", " + timing +
+                           (jitter > 0.0 ? " jittered by -+" + io::round_trip_text(jitter) + " s" : "") + ": " +
+                           e.what());
+        }
+      }
     }
   }
 }

@@ -22,7 +22,7 @@ std::size_t count(io::StrictTomlTable& t, const char* key, double upper, const c
 /// The recovery-curve keys, only with method = "curve".
 void read_curve_design(io::StrictTomlTable& t, MaxPushSpec& spec) {
   CurveDesign& c = spec.curve;
-  for (const char* key : {"rounds", "levels", "replicas", "spread", "offset_jitter"})
+  for (const char* key : {"rounds", "levels", "replicas", "spread", "offset_jitter", "nuisance"})
     if (t.has(key) && spec.method != SearchMethod::Curve) t.error(key, "only with method = \"curve\"");
   const auto whole = [&t](const char* key, double lower, double upper, const char* unit) {
     return static_cast<std::size_t>(t.whole_number(key, lower, upper, unit));
@@ -34,7 +34,9 @@ void read_curve_design(io::StrictTomlTable& t, MaxPushSpec& spec) {
   if (t.has("offset_jitter")) c.offset_jitter = t.number("offset_jitter", 0.0, 0.1, "s");
 }
 
-void read_max_push(io::StrictTomlTable t, MaxPushSpec& spec) {
+/// [max_push]; `raw` is its TOML.
+void read_max_push(io::StrictTomlTable t, const toml::table& raw, const std::filesystem::path& file,
+                   MaxPushSpec& spec) {
   ImpulseRange& r = spec.range;
   if (t.has("min")) r.min = t.number("min", 0.0, kMaxImpulse, "N s", true);
   if (t.has("max")) r.max = t.number("max", 0.0, kMaxImpulse, "N s", true);
@@ -47,6 +49,7 @@ void read_max_push(io::StrictTomlTable t, MaxPushSpec& spec) {
     else if (method != "bisection") t.error("method", "'" + method + "' is not a method (allowed: bisection, curve)");
   }
   read_curve_design(t, spec);
+  if (t.has("nuisance")) spec.nuisances = read_nuisances(t, raw, file);
   if (t.has("ss_phases")) spec.ss_phases = count(t, "ss_phases", kMaxPhases, "(instants of the single support)");
   if (t.has("ds_phases")) spec.ds_phases = count(t, "ds_phases", kMaxPhases, "(instants of the double support)");
   if (t.has("phase_steps")) {
@@ -68,14 +71,15 @@ void read_max_push(io::StrictTomlTable t, MaxPushSpec& spec) {
 
 MaxPushSpec parse_max_push_spec(const std::string& toml_text, const std::filesystem::path& file) {
   MaxPushSpec spec;
-  const auto read = [&spec](io::StrictTomlTable& root) {
-    if (root.has("max_push"))
-      read_max_push(root.table("max_push", {"min", "max", "tolerance", "method", "rounds", "levels", "replicas",
-                                            "spread", "offset_jitter", "phase_steps", "ss_phases", "ds_phases"}),
-                    spec);
+  const toml::table document = io::parse_toml(toml_text, file);
+  const auto read = [&](io::StrictTomlTable& root) {
+    if (!root.has("max_push")) return;
+    io::StrictTomlTable max_push =
+        root.table("max_push", {"min", "max", "tolerance", "method", "rounds", "levels", "replicas", "spread",
+                                "offset_jitter", "nuisance", "phase_steps", "ss_phases", "ds_phases"});
+    read_max_push(std::move(max_push), *document.get_as<toml::table>("max_push"), file, spec);
   };
-  spec.campaign =
-      campaign::read_campaign_document(io::parse_toml(toml_text, file), file, campaign::CampaignCommand::MaxPush, read);
+  spec.campaign = campaign::read_campaign_document(document, file, campaign::CampaignCommand::MaxPush, read);
   for (const campaign::Parameter& p : spec.campaign.parameters) {
     if (p.target == campaign::ParameterTarget::DirectionDeg) spec.directions = p.values();
     if (p.target == campaign::ParameterTarget::Step && spec.phase_steps.empty())

@@ -1,11 +1,13 @@
 #pragma once
 /// @file
 /// The journal of a recovery-curve run (curve_journal.csv in the output
-/// folder): the header "search,trial,impulse,offset,outcome,reason", then one
-/// row per finished episode in completion order (executor/line_journal.hpp,
-/// as max_push_journal.hpp). A search's trials are numbered in the order its
-/// design asks for them (curve_search.hpp), so a resumed search replays its
-/// journalled trials by number and runs only the rest.
+/// folder): the header "search,trial,impulse,offset,outcome,reason", with a
+/// column per nuisance (curve_nuisance.hpp) after offset, then one row per
+/// finished episode in completion order (executor/line_journal.hpp, as
+/// max_push_journal.hpp); the drawn values as shortest round-trip decimals.
+/// A search's trials are numbered in the order its design asks for them
+/// (curve_search.hpp), so a resumed search replays its journalled trials by
+/// number and runs only the rest.
 
 #include <cstddef>
 #include <filesystem>
@@ -24,15 +26,16 @@ struct CurveRecord {
   double impulse = 0.0;    ///< N s
   double offset = 0.0;     ///< s into the phase, the jittered push offset
   episode::Outcome outcome = episode::Outcome::Error;
-  std::string reason;  ///< without commas, quotes or line breaks
+  std::string reason;            ///< without commas, quotes or line breaks
+  std::vector<double> nuisance;  ///< the drawn value of each nuisance, in the spec's order
 };
 
 class CurveJournal {
  public:
-  /// Opens `file` for appending, creating it with the header if missing, and
-  /// reads the rows already in it.
-  /// @throws dcmstress::InputError if a row is not a journal row of `searches` searches.
-  CurveJournal(std::filesystem::path file, std::size_t searches);
+  /// Opens `file` for appending, creating it with the header (a column for each
+  /// of `nuisances`, their names) if missing, and reads the rows already in it.
+  /// @throws dcmstress::InputError if the header or a row is not of `searches` searches with these nuisances.
+  CurveJournal(std::filesystem::path file, std::size_t searches, const std::vector<std::string>& nuisances = {});
 
   /// Appends a record (thread-safe; its reason cleaned); on disk when this returns.
   void append(CurveRecord record);

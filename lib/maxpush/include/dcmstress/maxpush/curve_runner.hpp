@@ -5,11 +5,13 @@
 /// the next search (strategy x direction x timing) as it frees up, and a
 /// search's trials run one after the other. Trial k of search i pushes at
 /// the timing's offset jittered by draw k of the counter-based stream (seed,
-/// i) (campaign/counter_random.hpp), so every trial, and so every search,
-/// depends only on the spec, never on threads, order or --resume.
+/// i) (campaign/counter_random.hpp), with each nuisance drawn from its own
+/// stream (curve_nuisance.hpp), so every trial, and so every search, depends
+/// only on the spec, never on threads, order or --resume.
 
 #include <atomic>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "dcmstress/episode/episode_spec.hpp"
@@ -49,11 +51,18 @@ struct CurveReport {
 /// + offset_jitter (2u - 1), u uniform draw `trial` of stream (seed, index).
 double jittered_offset(const MaxPushSpec& spec, std::size_t index, std::size_t trial);
 
+/// The value of each nuisance of the spec (its order) in trial `trial` of search `index`.
+std::vector<double> nuisance_values(const MaxPushSpec& spec, std::size_t index, std::size_t trial);
+
+/// The names of the spec's nuisances, the journal's columns.
+std::vector<std::string> nuisance_names(const MaxPushSpec& spec);
+
 /// The episode of trial `trial` of search `index` at an impulse.
 episode::EpisodeSpec curve_episode(const MaxPushSpec& spec, std::size_t index, double impulse, std::size_t trial);
 
 /// Runs every search, replaying the trials the journal holds.
-/// @throws dcmstress::InputError if a journalled trial's impulse is not the one the design asks for.
+/// @throws dcmstress::InputError if a journalled trial's impulse, offset or
+///   drawn nuisance is not the one this campaign asks for.
 CurveReport run_curves(const robot::RobotAssets& robot, const MaxPushSpec& spec, CurveJournal& journal,
                        const CurveRunOptions& options);
 

@@ -21,6 +21,7 @@
 
 #include "dcmstress/campaign/campaign_spec.hpp"
 #include "dcmstress/episode/episode_spec.hpp"
+#include "dcmstress/maxpush/curve_nuisance.hpp"
 #include "dcmstress/maxpush/curve_search.hpp"
 #include "dcmstress/maxpush/max_push_search.hpp"
 #include "dcmstress/robot/robot_assets.hpp"
@@ -43,6 +44,7 @@ struct MaxPushSpec {
   ImpulseRange range;
   SearchMethod method = SearchMethod::Bisection;
   CurveDesign curve;                     ///< of method Curve
+  std::vector<Nuisance> nuisances;       ///< of method Curve: drawn for every trial (curve_nuisance.hpp)
   std::vector<std::size_t> phase_steps;  ///< steps whose phases are sampled (default: the push's step)
   std::size_t ss_phases = 0, ds_phases = 0;
   std::vector<double> directions;   ///< deg, heading frame, as given
@@ -66,8 +68,9 @@ episode::EpisodeSpec search_episode(const MaxPushSpec& spec, const SearchPoint& 
 /// The timings of a spec from its campaign and phase settings (sets spec.timings).
 void plan_timings(MaxPushSpec& spec);
 
-/// Checks the push link and every timing against the walk before any episode runs.
-/// @throws dcmstress::InputError naming `file` and the timing.
+/// Checks the push link and every timing against the walk before any episode runs, a curve's with
+/// the offset jittered either way, alone and with each nuisance at either end of its range.
+/// @throws dcmstress::InputError naming `file` and the timing (and the nuisance's line).
 void validate_max_push(const MaxPushSpec& spec, const robot::RobotAssets& robot, const std::string& file);
 
 }  // namespace dcmstress::maxpush
