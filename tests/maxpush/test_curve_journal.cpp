@@ -54,8 +54,8 @@ TEST_CASE("curve journal: rows read back, bad rows refused", "[curve_journal]") 
   const fs::path file = fresh_file("curve_journal.csv");
   {
     CurveJournal journal(file, 2);
-    journal.append({1, 3, 20.5, 0.0512, Outcome::Fell, "pelvis, low"});
-    journal.append({0, 0, 4, 0.048, Outcome::Recovered, "walk_completed"});
+    journal.append({1, 3, 20.5, 0.0512, Outcome::Fell, "pelvis, low", {}});
+    journal.append({0, 0, 4, 0.048, Outcome::Recovered, "walk_completed", {}});
   }
   const CurveJournal again(file, 2);
   REQUIRE(again.previous().size() == 2);
@@ -114,11 +114,11 @@ TEST_CASE("a journal holding every trial replays the search and runs no episode"
   // 4 recovers, 36 and 20 fall: bracket [4, 20], centre 12, half-width the tolerance 16: impulses 4 (12 - 16
   // kept within the range) and 28. Each trial at its jittered offset.
   const auto at = [](std::size_t trial) { return jittered_offset(spec(), 0, trial); };
-  const std::vector<CurveRecord> trials{{0, 0, 4, at(0), Outcome::Recovered, "walk_completed"},
-                                        {0, 1, 36, at(1), Outcome::Fell, "pelvis_low"},
-                                        {0, 2, 20, at(2), Outcome::Fell, "pelvis_low"},
-                                        {0, 3, 4, at(3), Outcome::Recovered, "walk_completed"},
-                                        {0, 4, 28, at(4), Outcome::Error, "boom"}};
+  const std::vector<CurveRecord> trials{{0, 0, 4, at(0), Outcome::Recovered, "walk_completed", {}},
+                                        {0, 1, 36, at(1), Outcome::Fell, "pelvis_low", {}},
+                                        {0, 2, 20, at(2), Outcome::Fell, "pelvis_low", {}},
+                                        {0, 3, 4, at(3), Outcome::Recovered, "walk_completed", {}},
+                                        {0, 4, 28, at(4), Outcome::Error, "boom", {}}};
   const fs::path file = fresh_file("complete_curve_journal.csv");
   {
     CurveJournal journal(file, 1);

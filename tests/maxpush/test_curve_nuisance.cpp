@@ -36,7 +36,8 @@ std::string error_of(const std::string& text) {
   return input_error_message([&] { parse(text); });
 }
 
-const std::string kDuration = "[max_push.nuisance]\npush.duration = { distribution = \"uniform\", min = 0.08, max = 0.12 }\n";
+const std::string kDuration =
+    "[max_push.nuisance]\npush.duration = { distribution = \"uniform\", min = 0.08, max = 0.12 }\n";
 const std::string kStepLength =
     "gait.step_length = { distribution = \"normal\", mean = 0.15, sd = 0.02, min = 0.1, max = 0.2 }\n";
 
@@ -72,11 +73,13 @@ TEST_CASE("nuisances: read in column order whatever the file's order", "[curve_n
 
 TEST_CASE("nuisances: bad tables name file, line and key", "[curve_nuisance]") {
   CHECK_THAT(error_of(kCurve.substr(0, kCurve.find("method")) + kDuration),
-             Contains("n.toml:10: max_push.nuisance: only with method = \"curve\""));
-  CHECK_THAT(error_of(kCurve + "[max_push.nuisance]\npush.impulse = { distribution = \"uniform\", min = 1, max = 2 }\n"),
+             Contains("n.toml:9: max_push.nuisance: only with method = \"curve\""));
+  CHECK_THAT(error_of(kCurve +
+                      "[max_push.nuisance]\npush.impulse = { distribution = \"uniform\", min = 1, max = 2 }\n"),
              Contains("n.toml:11: max_push.nuisance.push.impulse: max-push searches the impulse"));
   CHECK_THAT(error_of(kCurve + "[max_push.nuisance]\npush.offset = { distribution = \"uniform\", min = 0, max = 1 }\n"),
-             Contains("n.toml:11: max_push.nuisance.push.offset: the push offset's nuisance is max_push.offset_jitter"));
+             Contains(
+                 "n.toml:11: max_push.nuisance.push.offset: the push offset's nuisance is max_push.offset_jitter"));
   CHECK_THAT(error_of(kCurve + "[max_push.nuisance]\npush.step = { distribution = \"uniform\", min = 2, max = 3 }\n"),
              Contains("max_push.nuisance.push.step: the push timing is the search's"));
   CHECK_THAT(error_of(kCurve + "[max_push.nuisance]\npush.point = [0, 0, 0]\n"),
@@ -92,17 +95,20 @@ TEST_CASE("nuisances: bad tables name file, line and key", "[curve_nuisance]") {
   CHECK_THAT(error_of(kCurve + "[max_push.nuisance]\npush.duration = 0.1\n"),
              Contains("n.toml:11: max_push.nuisance.push.duration: expected a distribution"));
   CHECK_THAT(error_of(kCurve + "[max_push.nuisance]\npush.duration = { start = 0.1, stop = 0.2, step = 0.05 }\n"),
-             Contains("max_push.nuisance.push.duration.distribution: missing key"));
-  CHECK_THAT(error_of(kCurve + "[max_push.nuisance]\npush.duration = { distribution = \"uniform\", min = -0.1, max = 0.1 }\n"),
+             Contains("n.toml:11: max_push.nuisance.push.duration.start: unknown key (did you mean"));
+  CHECK_THAT(error_of(kCurve +
+                      "[max_push.nuisance]\npush.duration = { distribution = \"uniform\", min = -0.1, max = 0.1 }\n"),
              Contains("n.toml:11: max_push.nuisance.push.duration.min"));
-  CHECK_THAT(error_of(kCurve + "[max_push.nuisance]\ngait.t_ss = { distribution = \"uniform\", min = 0.05, max = 0.5 }\n"),
+  CHECK_THAT(error_of(kCurve +
+                      "[max_push.nuisance]\ngait.t_ss = { distribution = \"uniform\", min = 0.05, max = 0.5 }\n"),
              Contains("n.toml:11: max_push.nuisance.gait.t_ss.min"));
   CHECK_THAT(error_of(kCurve + "[max_push.nuisance]\npush.direction_deg = { distribution = \"normal\", mean = 0, "
                                "sd = 5, min = -200, max = 10 }\n"),
              Contains("max_push.nuisance.push.direction_deg.min"));
 }
 
-TEST_CASE("nuisance draws: pure, within range, independent of each other and of the offset jitter", "[curve_nuisance]") {
+TEST_CASE("nuisance draws: pure, within range, independent of each other and of the offset jitter",
+          "[curve_nuisance]") {
   const MaxPushSpec jitter_only = parse(kCurve);
   const MaxPushSpec one = parse(kCurve + kDuration);
   const MaxPushSpec two = parse(kCurve + kDuration + kStepLength);

@@ -42,22 +42,26 @@ std::uint64_t name_key(std::string_view name) {
 io::StrictTomlTable group(io::StrictTomlTable& nuisance, const toml::table& raw, const fs::path& file,
                           std::string_view key, std::span<const Refusal> refusals,
                           std::initializer_list<std::string_view> allowed) {
+  std::string name(key);
+  name.append(".").append(*allowed.begin());
   if (nuisance.type(key) != toml::node_type::table)
-    nuisance.error(key, "expected a table of distributions, e.g. " + std::string(key) + "." +
-                            std::string(*allowed.begin()) + " = { distribution = \"uniform\", min = ..., max = ... }");
+    nuisance.error(key, "expected a table of distributions, e.g. " + name +
+                            " = { distribution = \"uniform\", min = ..., max = ... }");
   const toml::table& t = *raw.get_as<toml::table>(key);
   std::vector<std::string_view> present;
   for (const auto& entry : t) present.push_back(entry.first.str());
-  const io::StrictTomlTable any(t, file, "max_push.nuisance." + std::string(key) + ".", present);
+  std::string prefix = "max_push.nuisance.";
+  prefix.append(key).append(".");
+  const io::StrictTomlTable any(t, file, prefix, present);
   for (const Refusal& r : refusals)
     if (any.has(r.key)) any.error(r.key, r.why);
   return nuisance.table(key, allowed);
 }
 
-Nuisance make(io::StrictTomlTable& t, std::string_view group, std::string_view key,
-              campaign::ParameterTarget target, double lower, double upper, const char* unit, bool open_lower) {
+Nuisance make(io::StrictTomlTable& t, std::string_view group, std::string_view key, campaign::ParameterTarget target,
+              double lower, double upper, const char* unit, bool open_lower) {
   Nuisance n;
-  n.name = std::string(group) + "." + std::string(key);
+  n.name.append(group).append(".").append(key);
   n.target = target;
   n.source = campaign::read_parameter_distribution(t, std::string(key), lower, upper, unit, open_lower);
   n.unit = unit;
@@ -72,7 +76,8 @@ std::vector<Nuisance> read_nuisances(io::StrictTomlTable& max_push, const toml::
   const toml::table& raw_nuisance = *raw.get_as<toml::table>("nuisance");
   std::vector<Nuisance> out;
   if (nuisance.has("push")) {
-    io::StrictTomlTable push = group(nuisance, raw_nuisance, file, "push", kPushRefusals, {"direction_deg", "duration"});
+    io::StrictTomlTable push =
+        group(nuisance, raw_nuisance, file, "push", kPushRefusals, {"direction_deg", "duration"});
     if (push.has("direction_deg"))
       out.push_back(make(push, "push", "direction_deg", campaign::ParameterTarget::DirectionDeg, -kMaxDeviationDeg,
                          kMaxDeviationDeg, "deg", false));
@@ -80,10 +85,10 @@ std::vector<Nuisance> read_nuisances(io::StrictTomlTable& max_push, const toml::
       out.push_back(make(push, "push", "duration", campaign::ParameterTarget::Duration, 0.0, kMaxDuration, "s", true));
   }
   if (nuisance.has("gait")) {
-    io::StrictTomlTable gait = group(nuisance, raw_nuisance, file, "gait", {},
-                                     {episode::kGaitNumbers[0].key, episode::kGaitNumbers[1].key,
-                                      episode::kGaitNumbers[2].key, episode::kGaitNumbers[3].key,
-                                      episode::kGaitNumbers[4].key});
+    io::StrictTomlTable gait =
+        group(nuisance, raw_nuisance, file, "gait", {},
+              {episode::kGaitNumbers[0].key, episode::kGaitNumbers[1].key, episode::kGaitNumbers[2].key,
+               episode::kGaitNumbers[3].key, episode::kGaitNumbers[4].key});
     for (const episode::GaitNumberKey& g : episode::kGaitNumbers) {
       if (!gait.has(g.key)) continue;
       out.push_back(make(gait, "gait", g.key, campaign::ParameterTarget::Gait, g.lower, g.upper, g.unit, false));
@@ -117,7 +122,8 @@ void apply_nuisance(episode::EpisodeSpec& episode, const Nuisance& n, double val
 std::string nuisance_text(const Nuisance& n) {
   std::string text = n.name + (n.target == campaign::ParameterTarget::DirectionDeg ? " (added to the direction)" : "");
   const auto [lo, hi] = nuisance_bounds(n);
-  const std::string range = "[" + io::round_trip_text(lo) + ", " + io::round_trip_text(hi) + "] " + n.unit;
+  std::string range(1, '[');
+  range += io::round_trip_text(lo) + ", " + io::round_trip_text(hi) + "] " + n.unit;
   if (const auto* normal = std::get_if<campaign::Normal>(&n.source))
     return text + " normal (mean " + io::round_trip_text(normal->mean) + ", sd " + io::round_trip_text(normal->sd) +
            ") within " + range;

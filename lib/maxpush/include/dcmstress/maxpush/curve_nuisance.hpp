@@ -34,9 +34,9 @@ struct Nuisance {
   std::string name;  ///< "push.direction_deg", "push.duration" or "gait.<key>": its column in curve_journal.csv
   campaign::ParameterTarget target = campaign::ParameterTarget::Duration;  ///< DirectionDeg, Duration or Gait
   episode::GaitNumber gait = episode::GaitNumber::StepLength;              ///< of target Gait
-  campaign::ParameterSource source;  ///< a campaign::Uniform or campaign::Normal
-  std::string unit;                  ///< of its values, for reports
-  std::string where;                 ///< "file:line: max_push.nuisance.<name>", for the checks after parsing
+  campaign::ParameterSource source;                                        ///< a campaign::Uniform or campaign::Normal
+  std::string unit;                                                        ///< of its values, for reports
+  std::string where;  ///< "file:line: max_push.nuisance.<name>", for the checks after parsing
 };
 
 /// The nuisances of [max_push.nuisance] in column order: push.direction_deg,
