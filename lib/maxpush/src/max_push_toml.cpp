@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "dcmstress/campaign/campaign_document.hpp"
 #include "dcmstress/input_error.hpp"
