@@ -87,6 +87,9 @@ TEST_CASE("nuisances: bad tables name file, line and key", "[curve_nuisance]") {
                       "direction_deg, duration)"));
   CHECK_THAT(error_of(kCurve + "[max_push.nuisance]\ngait.steps = 4\n"),
              Contains("allowed here: step_length, step_lateral, turn_deg, t_ss, t_ds)"));
+  CHECK_THAT(error_of(kCurve +
+                      "[max_push.nuisance]\n\"push.duration\" = { distribution = \"uniform\", min = 1, max = 2 }\n"),
+             Contains("n.toml:11: max_push.nuisance.push.duration: a quoted name: write it unquoted"));
   CHECK_THAT(error_of(kCurve + "[max_push.nuisance]\nstance = 1\n"),
              Contains("max_push.nuisance.stance: unknown key (did you mean"));
   CHECK_THAT(error_of(kCurve + "[max_push.nuisance]\npush = 3\n"),

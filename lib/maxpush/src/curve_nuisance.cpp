@@ -38,6 +38,13 @@ std::uint64_t name_key(std::string_view name) {
   return h;
 }
 
+/// The keys of a table, for a StrictTomlTable that only words messages about them.
+std::vector<std::string_view> keys_of(const toml::table& t) {
+  std::vector<std::string_view> keys;
+  for (const auto& entry : t) keys.push_back(entry.first.str());
+  return keys;
+}
+
 /// The group `key` of [max_push.nuisance] with its allowed keys, after refusing the parameters that cannot be drawn.
 io::StrictTomlTable group(io::StrictTomlTable& nuisance, const toml::table& raw, const fs::path& file,
                           std::string_view key, std::span<const Refusal> refusals,
@@ -48,11 +55,9 @@ io::StrictTomlTable group(io::StrictTomlTable& nuisance, const toml::table& raw,
     nuisance.error(key, "expected a table of distributions, e.g. " + name +
                             " = { distribution = \"uniform\", min = ..., max = ... }");
   const toml::table& t = *raw.get_as<toml::table>(key);
-  std::vector<std::string_view> present;
-  for (const auto& entry : t) present.push_back(entry.first.str());
   std::string prefix = "max_push.nuisance.";
   prefix.append(key).append(".");
-  const io::StrictTomlTable any(t, file, prefix, present);
+  const io::StrictTomlTable any(t, file, prefix, keys_of(t));
   for (const Refusal& r : refusals)
     if (any.has(r.key)) any.error(r.key, r.why);
   return nuisance.table(key, allowed);
@@ -72,6 +77,13 @@ Nuisance make(io::StrictTomlTable& t, std::string_view group, std::string_view k
 }  // namespace
 
 std::vector<Nuisance> read_nuisances(io::StrictTomlTable& max_push, const toml::table& raw, const fs::path& file) {
+  if (const toml::table* quoted = raw.get_as<toml::table>("nuisance")) {
+    const io::StrictTomlTable any(*quoted, file, "max_push.nuisance.", keys_of(*quoted));
+    for (const std::string_view key : keys_of(*quoted))
+      if (key.find('.') != std::string_view::npos)
+        any.error(key, "a quoted name: write it unquoted (push.duration = { ... }, a dotted key) or as a key of "
+                       "[max_push.nuisance.push] or [max_push.nuisance.gait]");
+  }
   io::StrictTomlTable nuisance = max_push.table("nuisance", {"push", "gait"});
   const toml::table& raw_nuisance = *raw.get_as<toml::table>("nuisance");
   std::vector<Nuisance> out;
