@@ -1,5 +1,5 @@
 // manifest.json's common part: exactly the keys tool, version, git_commit,
-// build_type, cxx_flags, compiler, bullet_version and host, filled from
+// build_type, cxx_flags, compiler, bullet_version, mujoco_version and host, filled from
 // build_info() (so this file covers build_info.hpp too) and the host name;
 // utc_now is UTC now as YYYY-MM-DDTHH:MM:SSZ.
 
@@ -30,7 +30,7 @@ TEST_CASE("manifest_base holds the tool, the build and the host, and nothing els
     CHECK(value.is_string());
   }
   CHECK(keys == std::set<std::string>{"tool", "version", "git_commit", "build_type", "cxx_flags", "compiler",
-                                      "bullet_version", "host"});
+                                      "bullet_version", "mujoco_version", "host"});
   CHECK(m.at("tool") == "dcmstress max-push");
   char host[256] = {};
   REQUIRE(::gethostname(host, sizeof host - 1) == 0);
@@ -43,6 +43,7 @@ TEST_CASE("manifest_base holds the tool, the build and the host, and nothing els
   CHECK(m.at("cxx_flags") == std::string(build.cxx_flags));
   CHECK(m.at("compiler") == std::string(build.compiler));
   CHECK(m.at("bullet_version") == std::string(build.bullet_version));
+  CHECK(m.at("mujoco_version") == std::string(build.mujoco_version));
 }
 
 TEST_CASE("build_info holds the configure-time facts of this build", "[manifest]") {
@@ -53,6 +54,7 @@ TEST_CASE("build_info holds the configure-time facts of this build", "[manifest]
   CHECK_FALSE(build.build_type.empty());
   CHECK_FALSE(build.compiler.empty());
   CHECK(std::regex_match(std::string(build.bullet_version), std::regex(R"(\d+\.\d+(\.\d+)?)")));
+  CHECK(std::regex_match(std::string(build.mujoco_version), std::regex(R"(\d+\.\d+\.\d+)")));
   // This test is built with the flags build_info names: -DNDEBUG is in them exactly when it is here.
 #ifdef NDEBUG
   CHECK(build.cxx_flags.find("-DNDEBUG") != std::string_view::npos);

@@ -20,6 +20,7 @@ nlohmann::json manifest_base(std::string_view tool) {
           {"cxx_flags", build.cxx_flags},
           {"compiler", build.compiler},
           {"bullet_version", build.bullet_version},
+          {"mujoco_version", build.mujoco_version},
           {"host", host}};
 }
 

@@ -13,6 +13,7 @@ struct BuildInfo {
   std::string_view cxx_flags;       ///< CMAKE_CXX_FLAGS and those of the build type
   std::string_view compiler;        ///< id and version
   std::string_view bullet_version;  ///< pkg-config's bullet-float64 version
+  std::string_view mujoco_version;  ///< MuJoCo's header version, e.g. 2.2.2
 };
 
 BuildInfo build_info() noexcept;

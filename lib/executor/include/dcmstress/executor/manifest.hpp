@@ -10,7 +10,7 @@
 
 namespace dcmstress::executor {
 
-/// tool, version, git_commit, build_type, cxx_flags, compiler, bullet_version, host.
+/// tool, version, git_commit, build_type, cxx_flags, compiler, bullet_version, mujoco_version, host.
 nlohmann::json manifest_base(std::string_view tool);
 
 /// UTC now, ISO 8601 to the second ("2026-12-15T03:45:27Z").
