@@ -61,8 +61,8 @@ TEST_CASE("quartiles interpolate linearly between the order statistics", "[indic
 }
 
 TEST_CASE("indicators aggregate per strategy, and per bin where [table] names them", "[indicators]") {
-  const CampaignSpec spec = parse_campaign_spec(std::string(kCampaign) + "[table]\nindicators = [\"joint_work\"]\n",
-                                                "c.toml");
+  const CampaignSpec spec =
+      parse_campaign_spec(std::string(kCampaign) + "[table]\nindicators = [\"joint_work\"]\n", "c.toml");
   REQUIRE(spec.indicators == std::vector<std::string>{"joint_work"});
   std::vector<EpisodeRecord> records{record(0, 90, 1, Outcome::Recovered), record(0, 90, 3, Outcome::Fell),
                                      record(0, 180, 10, Outcome::Recovered), record(0, 180, 99, Outcome::Error),
@@ -115,9 +115,9 @@ TEST_CASE("[table] indicators must name indicators, each once", "[indicators]") 
         [&] { parse_campaign_spec(std::string(kCampaign) + "[table]\nindicators = " + list + "\n", "c.toml"); });
   };
   CHECK_THAT(error("[\"work\"]"), Contains("c.toml") && Contains("indicators") &&
-                                       Contains("'work' is not an indicator (allowed: max_step_adjustment, "
-                                                "time_to_recover, recovery_steps, peak_torque_fraction, joint_work, "
-                                                "max_torso_tilt, min_cop_margin)"));
+                                      Contains("'work' is not an indicator (allowed: max_step_adjustment, "
+                                               "time_to_recover, recovery_steps, peak_torque_fraction, joint_work, "
+                                               "max_torso_tilt, min_cop_margin)"));
   CHECK_THAT(error("[\"joint_work\", \"joint_work\"]"), Contains("'joint_work' is named twice"));
   CHECK_THAT(error("[]"), Contains("indicators"));
   CHECK(parse_campaign_spec(kCampaign, "c.toml").indicators.empty());

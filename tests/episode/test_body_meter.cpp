@@ -95,7 +95,8 @@ TEST_CASE("joint work, peak torque fraction and torso tilt", "[body_meter]") {
   tick.state.v[6] = -2.0;       // rad/s
   tick.state.v[7] = 1.0;
   const double tilt = 0.2;
-  tick.log.R_W_torso = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY());
+  tick.log.R_W_torso =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY());
   for (int k = 0; k < 1000; ++k) meter.tick(tick.log, tick.state, tick.tau, 0.001);
   EpisodeResult result;
   meter.finish(result);

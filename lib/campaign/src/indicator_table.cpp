@@ -64,7 +64,8 @@ std::vector<IndicatorTable> indicator_tables(const CampaignSpec& spec, const Rec
     const bool per_bin = binned(spec, indicator);
     std::vector<std::vector<double>> totals(n_strategies);
     std::vector<std::vector<std::vector<std::vector<double>>>> cells(
-        per_bin ? n_strategies : 0, std::vector<std::vector<std::vector<double>>>(nx, std::vector<std::vector<double>>(ny)));
+        per_bin ? n_strategies : 0,
+        std::vector<std::vector<std::vector<double>>>(nx, std::vector<std::vector<double>>(ny)));
     for (const EpisodeRecord& r : records) {
       if (r.outcome == episode::Outcome::Error) continue;
       const std::optional<double> value = indicator.value(r);
@@ -113,8 +114,8 @@ nlohmann::json indicators_json(const CampaignSpec& spec, std::span<const Indicat
     nlohmann::json by_name = nlohmann::json::object();
     for (const IndicatorTable& t : tables) {
       const Quartiles& q = t.totals[s];
-      by_name[t.indicator->name] = q.n ? nlohmann::json{{"n", q.n}, {"q1", q.q1}, {"median", q.median}, {"q3", q.q3}}
-                                       : nlohmann::json{{"n", 0}};
+      by_name[t.indicator->name] =
+          q.n ? nlohmann::json{{"n", q.n}, {"q1", q.q1}, {"median", q.median}, {"q3", q.q3}} : nlohmann::json{{"n", 0}};
     }
     out.push_back({{"strategy", control::strategy_name(spec.strategies[s])}, {"indicators", by_name}});
   }
@@ -125,7 +126,7 @@ std::string indicators_markdown(const CampaignSpec& spec, const RecoveryTable& t
                                 std::span<const IndicatorTable> tables) {
   std::string md =
       "## Indicators\n\nMedian [quartiles] (episodes with a value) over the episodes that did not end in `error`; "
-      "docs/file-formats.md defines each one.\n\n| indicator |";
+      "docs/indicators.md defines each one.\n\n| indicator |";
   for (const control::Strategy& s : spec.strategies) md += " " + control::strategy_name(s) + " |";
   md += "\n|---|";
   for (std::size_t s = 0; s < spec.strategies.size(); ++s) md += "---|";
@@ -141,8 +142,8 @@ std::string indicators_markdown(const CampaignSpec& spec, const RecoveryTable& t
   for (const IndicatorTable& t : tables) {
     if (t.cells.empty()) continue;
     for (std::size_t s = 0; s < spec.strategies.size(); ++s) {
-      md += "### " + heading(*t.indicator) + ", " + control::strategy_name(spec.strategies[s]) + "\n\n| " + y +
-            " \\ " + x + " |";
+      md += "### " + heading(*t.indicator) + ", " + control::strategy_name(spec.strategies[s]) + "\n\n| " + y + " \\ " +
+            x + " |";
       for (std::size_t i = 0; i < table.x_bins.size(); ++i)
         md += " " + bin_text(table.x_bins[i], i + 1 == table.x_bins.size()) + " |";
       md += "\n|---|";

@@ -101,7 +101,9 @@ std::string recovery_csv(const CampaignSpec& spec, const RecoveryTable& table) {
                edge(table.x_bins[i].high) + "," + edge(table.y_bins[j].low) + "," + edge(table.y_bins[j].high) + "," +
                std::to_string(c.n) + "," + std::to_string(c.recovered) + "," + std::to_string(c.n - c.recovered) + "," +
                std::to_string(c.errors) + "," +
-               (c.n ? io::fixed_text(c.rate(), 4) + "," + io::fixed_text(lo, 4) + "," + io::fixed_text(hi, 4) : std::string(",,")) + "\n";
+               (c.n ? io::fixed_text(c.rate(), 4) + "," + io::fixed_text(lo, 4) + "," + io::fixed_text(hi, 4)
+                    : std::string(",,")) +
+               "\n";
       }
     }
   }
@@ -116,8 +118,8 @@ std::string recovery_markdown(const CampaignSpec& spec, const RecoveryTable& tab
     const RecoveryCell& t = table.totals[s];
     const auto [tlo, thi] = wilson_interval(t.recovered, t.n);
     md += "### " + control::strategy_name(spec.strategies[s]) + ": recovered " + std::to_string(t.recovered) + " of " +
-          std::to_string(t.n) + " (" + io::fixed_text(100.0 * t.rate(), 1) + " %, 95 % interval " + io::fixed_text(100.0 * tlo, 1) +
-          " to " + io::fixed_text(100.0 * thi, 1) + " %)" +
+          std::to_string(t.n) + " (" + io::fixed_text(100.0 * t.rate(), 1) + " %, 95 % interval " +
+          io::fixed_text(100.0 * tlo, 1) + " to " + io::fixed_text(100.0 * thi, 1) + " %)" +
           (t.errors ? ", " + std::to_string(t.errors) + " errors" : std::string()) + "\n\n";
     md += "| " + y + " \\ " + x + " |";
     for (std::size_t i = 0; i < table.x_bins.size(); ++i) {
@@ -138,7 +140,8 @@ std::string recovery_markdown(const CampaignSpec& spec, const RecoveryTable& tab
           continue;
         }
         md += ' ';
-        md += io::fixed_text(c.rate(), 2) + " [" + io::fixed_text(lo, 2) + ", " + io::fixed_text(hi, 2) + "] (" + std::to_string(c.n) + ") |";
+        md += io::fixed_text(c.rate(), 2) + " [" + io::fixed_text(lo, 2) + ", " + io::fixed_text(hi, 2) + "] (" +
+              std::to_string(c.n) + ") |";
       }
       md += "\n";
     }

@@ -68,8 +68,7 @@ BodyMeter::BodyMeter(const robot::RobotAssets& robot)
     effort_[static_cast<Eigen::Index>(k)] = robot.model.joint_limits()[k].effort;
 }
 
-void BodyMeter::tick(const control::TickLog& log, const sim::RobotState& state, const Eigen::VectorXd& tau,
-                     double dt) {
+void BodyMeter::tick(const control::TickLog& log, const sim::RobotState& state, const Eigen::VectorXd& tau, double dt) {
   const Eigen::Index n = effort_.size();
   const auto qdot = state.v.tail(n);
   for (Eigen::Index k = 0; k < n; ++k) {
@@ -90,13 +89,13 @@ void BodyMeter::tick(const control::TickLog& log, const sim::RobotState& state, 
     f_z += foot.f_W.z();
     moment += foot.f_W.z() * foot.p_W_cop.head<2>();
     for (std::size_t j = 0; j < sole_[i].size(); ++j)
-      sole_W_[i][j] = (log.p_W_sole[i] + log.R_W_sole[i] * Eigen::Vector3d(sole_[i][j].x(), sole_[i][j].y(), 0.0))
-                          .head<2>();
+      sole_W_[i][j] =
+          (log.p_W_sole[i] + log.R_W_sole[i] * Eigen::Vector3d(sole_[i][j].x(), sole_[i][j].y(), 0.0)).head<2>();
     support[in_support++] = sole_W_[i];
   }
   if (f_z < min_load_) return;
-  const double margin = hull_margin(support[0], in_support > 1 ? support[1] : std::span<const Eigen::Vector2d>(),
-                                    moment / f_z);
+  const double margin =
+      hull_margin(support[0], in_support > 1 ? support[1] : std::span<const Eigen::Vector2d>(), moment / f_z);
   min_cop_margin_ = std::min(min_cop_margin_.value_or(margin), margin);
 }
 

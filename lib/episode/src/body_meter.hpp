@@ -34,15 +34,15 @@ class BodyMeter {
   void finish(EpisodeResult& result) const;
 
  private:
-  Eigen::VectorXd effort_;                                 // N m, per joint
-  std::array<std::vector<Eigen::Vector2d>, 2> sole_;       // m, left and right polygon in its sole frame
-  std::array<std::vector<Eigen::Vector2d>, 2> sole_W_;     // m, the same in W (xy), each tick
-  double min_contact_ = 0.0;                               // N, the normal force that puts a foot in the support
-  double min_load_ = 0.0;                                  // N, the total normal force that makes a CoP count
+  Eigen::VectorXd effort_;                              // N m, per joint
+  std::array<std::vector<Eigen::Vector2d>, 2> sole_;    // m, left and right polygon in its sole frame
+  std::array<std::vector<Eigen::Vector2d>, 2> sole_W_;  // m, the same in W (xy), each tick
+  double min_contact_ = 0.0;                            // N, the normal force that puts a foot in the support
+  double min_load_ = 0.0;                               // N, the total normal force that makes a CoP count
   double peak_torque_fraction_ = 0.0;
-  double work_ = 0.0;                      // J
-  double max_tilt_ = 0.0;                  // rad
-  std::optional<double> min_cop_margin_;   // m
+  double work_ = 0.0;                     // J
+  double max_tilt_ = 0.0;                 // rad
+  std::optional<double> min_cop_margin_;  // m
 };
 
 /// m, the signed distance of p to the boundary of the convex hull of the

@@ -12,8 +12,8 @@ EpisodeMeter::EpisodeMeter(const EpisodeSpec& spec, const EpisodeTimeline& timel
       walk_end_(timeline.walk_end) {
   if (timeline.push) t_first_perturbation_ = timeline.push->first;
   if (timeline.disturbance)
-    t_first_perturbation_ = std::min(t_first_perturbation_.value_or(timeline.disturbance->first),
-                                     timeline.disturbance->first);
+    t_first_perturbation_ =
+        std::min(t_first_perturbation_.value_or(timeline.disturbance->first), timeline.disturbance->first);
 }
 
 void EpisodeMeter::tick(double t, const Eigen::Vector3d& xi_W, const Eigen::Vector3d& xi_W_ref,

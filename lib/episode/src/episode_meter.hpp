@@ -35,17 +35,17 @@ class EpisodeMeter {
   void finish(EpisodeResult& result) const;
 
  private:
-  double bound_ = 0.0;             // m, Termination::dcm_error_bound
-  double hold_time_ = 0.0;         // s
-  double walk_start_ = 0.0;        // s
-  double walk_end_ = 0.0;          // s
+  double bound_ = 0.0;                          // m, Termination::dcm_error_bound
+  double hold_time_ = 0.0;                      // s
+  double walk_start_ = 0.0;                     // s
+  double walk_end_ = 0.0;                       // s
   std::optional<double> t_first_perturbation_;  // s, start of the earliest perturbation
-  double t_over_bound_ = 0.0;      // s, last tick with |xi - xi_plan| over the bound
-  std::optional<double> t_back_;   // s, the first tick under the bound after the last one over it
+  double t_over_bound_ = 0.0;                   // s, last tick with |xi - xi_plan| over the bound
+  std::optional<double> t_back_;                // s, the first tick under the bound after the last one over it
   bool over_ = false;
-  double sum_e2_ = 0.0;            // m^2
+  double sum_e2_ = 0.0;  // m^2
   long n_e_ = 0;
-  double largest_dp_ = 0.0;        // m, of the footstep swinging next, since the last touchdown
+  double largest_dp_ = 0.0;  // m, of the footstep swinging next, since the last touchdown
 };
 
 }  // namespace dcmstress::episode
