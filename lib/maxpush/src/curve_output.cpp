@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
@@ -22,13 +21,9 @@ namespace fs = std::filesystem;
 
 const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 
-std::string fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-  return buffer;
+std::string cell(const std::optional<double>& v, int digits = 3) {
+  return v ? io::fixed_text(*v, digits) : std::string();
 }
-
-std::string cell(const std::optional<double>& v, int digits = 3) { return v ? fixed(*v, digits) : std::string(); }
 
 /// An impulse tried, as written in the journal; empty if none.
 std::string exact(const std::optional<double>& v) { return v ? io::round_trip_text(*v) : std::string(); }
@@ -49,14 +44,14 @@ std::string timing_columns(const MaxPushSpec& spec, const SearchPoint& p) {
 
 std::string estimate_columns(const std::optional<stats::IntervalEstimate>& e) {
   if (!e) return ",,";
-  return fixed(e->estimate, 3) + "," + cell(e->low) + "," + cell(e->high);
+  return io::fixed_text(e->estimate, 3) + "," + cell(e->low) + "," + cell(e->high);
 }
 
 /// "23.4 [21.0, 26.1]", "23.4 [21.0, open)", or the censoring in words.
 std::string estimate_text(const std::optional<stats::IntervalEstimate>& e, const CurveResult& r) {
   if (e)
-    return fixed(e->estimate, 1) + " " + (e->low ? "[" + fixed(*e->low, 1) : "(open") + ", " +
-           (e->high ? fixed(*e->high, 1) + "]" : "open)");
+    return io::fixed_text(e->estimate, 1) + " " + (e->low ? "[" + io::fixed_text(*e->low, 1) : "(open") + ", " +
+           (e->high ? io::fixed_text(*e->high, 1) + "]" : "open)");
   switch (r.fit.censoring) {
     case stats::CurveCensoring::Above: return "above " + io::round_trip_text(*r.fit.largest_non_event);
     case stats::CurveCensoring::Below: return "below " + io::round_trip_text(*r.fit.smallest_event);
@@ -107,7 +102,7 @@ std::string csv_rows(const MaxPushSpec& spec, const std::vector<CurveRow>& rows)
            std::to_string(row.errors) + "," + std::to_string(r.fit.levels) + "," + std::to_string(r.fit.events) + "," +
            std::string(stats::to_string(r.fit.censoring)) + "," + flag_text(r) + "," + estimate_columns(r.j10) + "," +
            estimate_columns(r.j50) + "," + estimate_columns(r.j90) + "," +
-           (r.fit.censoring == stats::CurveCensoring::None ? fixed(r.fit.slope, 5) : std::string()) + "," +
+           (r.fit.censoring == stats::CurveCensoring::None ? io::fixed_text(r.fit.slope, 5) : std::string()) + "," +
            exact(r.fit.largest_non_event) + "," + exact(r.fit.smallest_event) + "\n";
   }
   return csv;
@@ -120,9 +115,9 @@ std::string ratios_csv(const MaxPushSpec& spec, const std::vector<Ratio>& list) 
     const auto& j = r.row->result.j50;
     const auto& base = r.baseline->result.j50;
     csv += strategy_of(spec, r.strategy) + "," + strategy_of(spec, 0) + "," + engine_of(spec) + "," +
-           timing_columns(spec, r.row->point) + "," + (j ? fixed(j->estimate, 3) : "") + "," +
-           (base ? fixed(base->estimate, 3) : "") + "," +
-           (r.ratio ? fixed(r.ratio->estimate, 4) + "," + cell(r.ratio->low, 4) + "," + cell(r.ratio->high, 4)
+           timing_columns(spec, r.row->point) + "," + (j ? io::fixed_text(j->estimate, 3) : "") + "," +
+           (base ? io::fixed_text(base->estimate, 3) : "") + "," +
+           (r.ratio ? io::fixed_text(r.ratio->estimate, 4) + "," + cell(r.ratio->low, 4) + "," + cell(r.ratio->high, 4)
                     : std::string(",,")) +
            "\n";
   }
@@ -303,8 +298,9 @@ std::string curve_markdown(const MaxPushSpec& spec, const std::vector<CurveRow>&
       md += "| " + strategy_of(spec, r.strategy) + " / " + strategy_of(spec, 0) + " | " +
             io::round_trip_text(spec.directions[r.direction]) + " | " +
             (several ? std::to_string(r.timing) + " | " : "") +
-            (r.ratio ? fixed(r.ratio->estimate, 2) + " " + (r.ratio->low ? "[" + fixed(*r.ratio->low, 2) : "(open") +
-                           ", " + (r.ratio->high ? fixed(*r.ratio->high, 2) + "]" : "open)")
+            (r.ratio ? io::fixed_text(r.ratio->estimate, 2) + " " +
+                           (r.ratio->low ? "[" + io::fixed_text(*r.ratio->low, 2) : "(open") + ", " +
+                           (r.ratio->high ? io::fixed_text(*r.ratio->high, 2) + "]" : "open)")
                      : std::string("- (a curve is censored)")) +
             " |\n";
     md += "\n";
