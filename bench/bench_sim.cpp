@@ -7,9 +7,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <time.h>
-
-#include <chrono>
 #include <filesystem>
 #include <stdexcept>
 
@@ -17,12 +14,13 @@
 
 #include "dcmstress/sim/simulator.hpp"
 #include "dcmstress/test/toro.hpp"
+#include "loop_timer.hpp"
 #include "standing_controller.hpp"
 
 namespace {
 
 using namespace dcmstress;
-using Clock = std::chrono::steady_clock;
+using bench::LoopTimer;
 
 constexpr double kEpisodeSeconds = 10.0;  // s simulated per iteration
 constexpr int kRepetitions = 5;
@@ -51,31 +49,6 @@ sim::SimConfig config_of(const benchmark::State& state) {
   config.foot_foot_collision = true;  // as robots/toro/robot.toml
   return config;
 }
-
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-/// Wall and thread-CPU time of one timed loop.
-class LoopTimer {
- public:
-  LoopTimer() : wall0_(Clock::now()), cpu0_(thread_cpu_seconds()) {}
-
-  void report(benchmark::State& state, double simulated_s) const {
-    const double wall_s = std::chrono::duration<double>(Clock::now() - wall0_).count();
-    const double cpu_s = thread_cpu_seconds() - cpu0_;
-    state.SetIterationTime(wall_s);
-    state.counters["sim_ms_per_wall_ms"] = simulated_s / wall_s;
-    state.counters["sim_ms_per_cpu_ms"] = simulated_s / cpu_s;
-    state.counters["cpu_us_per_sim_ms"] = 1e3 * cpu_s / simulated_s;
-  }
-
- private:
-  Clock::time_point wall0_;
-  double cpu0_;
-};
 
 void BM_StandBothFeet(benchmark::State& state) {
   const Toro& robot = toro();
