@@ -16,6 +16,7 @@ add_library(dcmstress_episode STATIC
   src/episode_toml.cpp
   src/footstep_csv.cpp
   src/lip_model.cpp
+  src/episode_run.cpp
   src/run_episode.cpp
   src/run_reduced_episode.cpp
   src/standing_trial.cpp

@@ -26,6 +26,13 @@ class EpisodeMeter {
   void tick(double t, const Eigen::Vector3d& xi_W, const Eigen::Vector3d& xi_W_ref, const Eigen::Vector3d& xi_W_plan,
             const Eigen::Vector2d& dp, const std::optional<control::Touchdown>& touchdown, EpisodeResult& result);
 
+  /// Sets the start of the earliest perturbation (s, episode time; none:
+  /// unperturbed), from which the time to recover counts. It is read only by
+  /// finish(), so it may be set after ticks that came before the perturbation.
+  void perturbed_from(std::optional<double> t_first_perturbation) noexcept {
+    t_first_perturbation_ = t_first_perturbation;
+  }
+
   /// True if |xi - xi_plan| has stayed within the bound for the hold time
   /// before episode time t (the judgement's rule).
   bool settled(double t) const noexcept;

@@ -28,6 +28,7 @@ struct GaitSpec {
   double step_lateral = 0.0;  ///< m sideways per leading-foot step (> 0: to the left)
   double step_width = 0.2;    ///< m between the foot centres, across the heading
   double turn = 0.0;          ///< rad of heading change per step (> 0: to the left)
+  bool operator==(const GaitSpec&) const = default;
 };
 
 /// Which foot swings first: the foot on the side of the sideways motion, else

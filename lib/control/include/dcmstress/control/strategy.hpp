@@ -18,6 +18,7 @@ enum class Stepping {
 struct Strategy {
   Stepping stepping = Stepping::SingleAndDouble;
   bool stumble_recovery = true;  ///< seed paper section V: the VRP follows the swing-foot error
+  bool operator==(const Strategy&) const = default;
 };
 
 /// `ankle`, `ankle+stepping` or `ankle+stepping-ss`.

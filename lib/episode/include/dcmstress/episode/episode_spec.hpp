@@ -25,6 +25,7 @@ struct PhaseTime {
   std::size_t step = 3;
   dcm::Support support = dcm::Support::Single;
   double offset = 0.05;  ///< s into the phase, within [0, phase duration)
+  bool operator==(const PhaseTime&) const = default;
 };
 
 /// A force on a link over a time window, as the impulse it delivers.
@@ -35,12 +36,14 @@ struct Perturbation {
   double impulse = 0.0;                             ///< N s, > 0; the force is impulse / duration
   double duration = 0.1;                            ///< s, > 0
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< m, point of application, link frame
+  bool operator==(const Perturbation&) const = default;
 };
 
 /// A push on the upper body (seed paper section VI).
 struct Push {
   std::string link = "torso";
   Perturbation force;
+  bool operator==(const Push&) const = default;
 };
 
 /// A force on the swing foot during a single support (stumble).
@@ -48,6 +51,7 @@ struct SwingDisturbance {
   Perturbation force;  ///< `at` must be a single support; applied at the sole centre unless
                        ///< `point` (foot link frame) is given
   bool at_sole = true;
+  bool operator==(const SwingDisturbance&) const = default;
 };
 
 /// How an episode ends and how its outcome is judged.
@@ -61,6 +65,7 @@ struct Termination {
                                   ///< touchdowns) stayed below this for hold_time before the end
   double hold_time = 0.5;         ///< s
   double max_time = 120.0;        ///< s of simulated time at most
+  bool operator==(const Termination&) const = default;
 };
 
 struct EpisodeSpec {
@@ -78,6 +83,7 @@ struct EpisodeSpec {
   std::optional<Push> push;
   std::optional<SwingDisturbance> swing_disturbance;
   Termination termination;
+  bool operator==(const EpisodeSpec&) const = default;
 };
 
 }  // namespace dcmstress::episode
