@@ -5,6 +5,7 @@
 # lib/common, nlohmann/json and (the MPI part alone) MPI.
 add_library(dcmstress_executor STATIC
   src/build_info.cpp
+  src/fork_server.cpp
   src/line_journal.cpp
   src/manifest.cpp
   src/mpi_launch.cpp
