@@ -22,7 +22,7 @@ struct RunCommandOptions {
   std::string file, out;
   std::optional<unsigned> threads;
   std::optional<std::string> shard, shard_from_env, engine;
-  bool resume = false, force = false, quiet = false, mpi = false;
+  bool resume = false, force = false, quiet = false, mpi = false, no_shared_prefix = false;
   std::optional<std::size_t> inject_failure;
   std::string command_line;  ///< for the manifest
 };
@@ -55,6 +55,7 @@ void run(const RunCommandOptions& o) {
   request.threads = o.threads.value_or(request.mpi.active() ? 1u : std::max(1u, std::thread::hardware_concurrency()));
   request.quiet = o.quiet;
   request.inject_failure = o.inject_failure;
+  request.shared_prefix = !o.no_shared_prefix;
   request.command_line = o.command_line;
   campaign::run_campaign_command(request, std::cout);
 }
@@ -85,17 +86,20 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--resume", o->resume, "continue the results of this campaign in --out (after a kill or Ctrl-C)");
   cmd->add_flag("--force", o->force, "replace the campaign results in --out");
   cmd->add_flag("-q,--quiet", o->quiet, "no progress on stderr");
+  cmd->add_flag("--no-shared-prefix", o->no_shared_prefix,
+                "simulate every episode from the start; by default episodes that differ only in their\n"
+                "perturbations simulate the walk before the first one once (the results are the same)");
   cmd->add_flag("--mpi", o->mpi,
                 "run as a rank of an MPI job also when OMPI_COMM_WORLD_SIZE does not say so (e.g. under srun)");
   cmd->add_option("--inject-failure", o->inject_failure, "test hook: episode INDEX throws instead of running")
       ->group("");
   cmd->callback([o] {
-    o->command_line = "dcmstress run " + o->file + " --out " + o->out +
-                      (o->threads ? " -j " + std::to_string(*o->threads) : "") +
-                      (o->engine ? " --engine " + *o->engine : "") + (o->mpi ? " --mpi" : "") +
-                      (o->shard ? " --shard " + *o->shard : "") +
-                      (o->shard_from_env ? " --shard-from-env " + *o->shard_from_env : "") +
-                      (o->resume ? " --resume" : "") + (o->force ? " --force" : "");
+    o->command_line =
+        "dcmstress run " + o->file + " --out " + o->out + (o->threads ? " -j " + std::to_string(*o->threads) : "") +
+        (o->engine ? " --engine " + *o->engine : "") + (o->mpi ? " --mpi" : "") +
+        (o->shard ? " --shard " + *o->shard : "") +
+        (o->shard_from_env ? " --shard-from-env " + *o->shard_from_env : "") + (o->resume ? " --resume" : "") +
+        (o->force ? " --force" : "") + (o->no_shared_prefix ? " --no-shared-prefix" : "");
     run(*o);
   });
 }

@@ -17,8 +17,10 @@ add_library(dcmstress_campaign STATIC
   src/merge_command.cpp
   src/paired_comparison.cpp
   src/parameter_toml.cpp
+  src/prefix_trunk.cpp
   src/recovery_table.cpp
   src/run_command.cpp
+  src/shared_prefix.cpp
 )
 add_library(dcmstress::campaign ALIAS dcmstress_campaign)
 target_include_directories(dcmstress_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

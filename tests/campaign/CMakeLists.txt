@@ -21,6 +21,8 @@ dcmstress_cli_test(test_campaign_cli_reliability SOURCES test_cli_reliability.cp
 dcmstress_cli_test(test_campaign_cli_lip SOURCES test_cli_lip.cpp)
 # Gait parameters and walk-only campaigns through the CLI.
 dcmstress_cli_test(test_campaign_cli_gait SOURCES test_cli_gait.cpp)
+# Shared prefixes against unshared runs through the CLI.
+dcmstress_cli_test(test_campaign_cli_shared_prefix SOURCES test_cli_shared_prefix.cpp)
 # The same under mpirun, when this build has the MPI executor.
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   dcmstress_cli_test(test_campaign_cli_mpi SOURCES test_cli_mpi.cpp)

@@ -171,7 +171,8 @@ void write_manifest(const fs::path& out, const CampaignSpec& spec, const RunInfo
             {"episodes_in_shard", info.report.total},
             {"episodes_done", info.report.done},
             {"episodes_run_now", info.report.ran},
-            {"interrupted", info.interrupted}});
+            {"interrupted", info.interrupted},
+            {"shared_prefix", info.shared_prefix}});
   io::write_file_atomically(out / "manifest.json", j.dump(2) + "\n");
 }
 

@@ -11,11 +11,18 @@ namespace dcmstress::campaign {
 
 EpisodeRecord run_campaign_episode(const robot::RobotAssets& robot, const CampaignSpec& spec, std::size_t index,
                                    const std::optional<std::size_t>& inject_failure) {
+  return campaign_record(spec, index, inject_failure, [&robot](const episode::EpisodeSpec& episode) {
+    return episode::run_episode(robot, episode);
+  });
+}
+
+EpisodeRecord campaign_record(const CampaignSpec& spec, std::size_t index,
+                              const std::optional<std::size_t>& inject_failure, const EpisodeRunner& run) {
   const std::size_t strategy = index % spec.strategies.size();
   std::vector<double> values = case_values(spec, index / spec.strategies.size());
   try {
     if (inject_failure == index) throw std::runtime_error("injected failure (test hook)");
-    const episode::EpisodeResult result = episode::run_episode(robot, episode_spec(spec, strategy, values));
+    const episode::EpisodeResult result = run(episode_spec(spec, strategy, values));
     return make_record(index, strategy, std::move(values), result);
   } catch (const std::exception& e) {
     return error_record(index, strategy, std::move(values), e.what());

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdio>
+#include <memory>
 #include <optional>
 
 #include "dcmstress/campaign/campaign_output.hpp"
@@ -10,12 +11,14 @@
 #include "dcmstress/campaign/campaign_runner.hpp"
 #include "dcmstress/campaign/campaign_toml.hpp"
 #include "dcmstress/campaign/episode_journal.hpp"
+#include "dcmstress/campaign/shared_prefix.hpp"
 #include "dcmstress/episode/episode_toml.hpp"
 #include "dcmstress/executor/manifest.hpp"
 #include "dcmstress/executor/signal_watcher.hpp"
 #include "dcmstress/exit_status.hpp"
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/robot/robot_assets.hpp"
+#include "dcmstress/sim/engine_kind.hpp"
 
 namespace dcmstress::campaign {
 namespace {
@@ -34,13 +37,21 @@ class CampaignRun final : public executor::MpiRunSteps {
     spec_.emplace(load_campaign_spec(request_.campaign_file));
     if (request_.engine) spec_->base.engine = episode::parse_engine(*request_.engine, "--engine");
     robot_.emplace(robot::load_robot_assets(spec_->base.robot));
+    info_.shared_prefix = request_.shared_prefix && sim::simulates_whole_body(spec_->base.engine);
     validate_cases(*spec_, *robot_, request_.campaign_file.string());
     if (request_.inject_failure && *request_.inject_failure >= episode_count(*spec_))
       throw InputError("--inject-failure: the campaign has " + std::to_string(episode_count(*spec_)) + " episodes");
   }
 
-  std::string run_task(std::size_t index) override {
-    return episodes_csv_row(*spec_, run_campaign_episode(*robot_, *spec_, index, request_.inject_failure));
+  /// Each thread's episodes branch from its own trunk when prefixes are shared, else each runs alone here.
+  executor::RowTask thread_task() override {
+    if (info_.shared_prefix) {
+      auto runner = std::make_shared<SharedPrefixRunner>(*robot_, *spec_, request_.inject_failure);
+      return [runner](std::size_t index) { return runner->run(index); };
+    }
+    return [this](std::size_t index) {
+      return episodes_csv_row(*spec_, run_campaign_episode(*robot_, *spec_, index, request_.inject_failure));
+    };
   }
 
   executor::PendingTasks open_output(std::size_t ranks) override {
@@ -51,6 +62,7 @@ class CampaignRun final : public executor::MpiRunSteps {
     write_manifest(request_.out, *spec_, info_);
     progress_.emplace(*spec_, request_.quiet);
     executor::PendingTasks pending = pending_episodes(*spec_, *journal_, request_.shard);
+    if (info_.shared_prefix) pending.todo = order_by_prefix(*spec_, *robot_, std::move(pending.todo));
     sink_.emplace(*journal_, pending.report, &*progress_);
     holds_output_ = true;
     return pending;
@@ -111,7 +123,7 @@ void run_campaign_command(const RunRequest& request, std::ostream& report) {
       executor::PendingTasks pending = run.open_output(1);
       executor::TaskQueue queue(std::move(pending.todo));
       executor::run_row_pool(
-          queue, [&run](std::size_t index) { return run.run_task(index); }, run.sink(), pool);
+          queue, [&run] { return run.thread_task(); }, run.sink(), pool);
       holds_output = true;
     }
     interrupted = signals.stop().load();

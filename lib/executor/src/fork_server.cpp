@@ -1,5 +1,10 @@
 #include "dcmstress/executor/fork_server.hpp"
 
+#include <sys/prctl.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdint>
 #include <cstring>
@@ -8,11 +13,6 @@
 #include <stdexcept>
 #include <tuple>
 #include <utility>
-
-#include <sys/prctl.h>
-#include <sys/socket.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace dcmstress::executor {
 namespace {

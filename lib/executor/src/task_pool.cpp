@@ -17,12 +17,13 @@ void TaskQueue::close() {
   next_ = indices_.size();
 }
 
-void run_task_pool(TaskSource& source, const Task& task, const PoolOptions& options) {
+void run_task_pool(TaskSource& source, const TaskFactory& make_task, const PoolOptions& options) {
   std::atomic<bool> failed{false};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   const auto worker = [&] {
     try {
+      const Task task = make_task();
       while (!failed && !(options.stop && options.stop->load())) {
         const std::optional<std::size_t> index = source.next();
         if (!index) return;
@@ -42,9 +43,20 @@ void run_task_pool(TaskSource& source, const Task& task, const PoolOptions& opti
   if (failure) std::rethrow_exception(failure);
 }
 
-void run_row_pool(TaskSource& source, const RowTask& task, RowSink& sink, const PoolOptions& options) {
+void run_task_pool(TaskSource& source, const Task& task, const PoolOptions& options) {
   run_task_pool(
-      source, [&](std::size_t index) { sink.finished(task(index)); }, options);
+      source, [&task]() -> Task { return task; }, options);
+}
+
+void run_row_pool(TaskSource& source, const RowTaskFactory& make_task, RowSink& sink, const PoolOptions& options) {
+  run_task_pool(
+      source, [&]() -> Task { return [task = make_task(), &sink](std::size_t index) { sink.finished(task(index)); }; },
+      options);
+}
+
+void run_row_pool(TaskSource& source, const RowTask& task, RowSink& sink, const PoolOptions& options) {
+  run_row_pool(
+      source, [&task]() -> RowTask { return task; }, sink, options);
 }
 
 }  // namespace dcmstress::executor

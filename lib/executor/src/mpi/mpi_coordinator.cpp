@@ -86,7 +86,7 @@ class WorkerService {
 
 }  // namespace
 
-void coordinate(std::size_t ranks, std::vector<std::size_t> todo, const RowTask& task, RowSink& sink,
+void coordinate(std::size_t ranks, std::vector<std::size_t> todo, const RowTaskFactory& task, RowSink& sink,
                 const PoolOptions& pool) {
   TaskQueue queue(std::move(todo));
   WorkerService workers(queue, sink, pool.stop);

@@ -18,7 +18,7 @@ namespace dcmstress::executor {
 /// pool and every worker are done.
 /// @throws the first failure of the sink (a disk error; no new task starts
 ///   after it, the running ones are still handed on if possible).
-void coordinate(std::size_t ranks, std::vector<std::size_t> todo, const RowTask& task, RowSink& sink,
+void coordinate(std::size_t ranks, std::vector<std::size_t> todo, const RowTaskFactory& task, RowSink& sink,
                 const PoolOptions& pool);
 
 }  // namespace dcmstress::executor

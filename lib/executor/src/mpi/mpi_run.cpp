@@ -89,7 +89,7 @@ bool run_under_mpi(const MpiLaunch& launch, MpiRunSteps& steps, const PoolOption
     throw InputError(launch.describe() + ", but MPI_Init found " + std::to_string(session.size()) +
                      " rank(s): this dcmstress is linked against another MPI than that of this mpirun (OpenMPI)");
   const bool coordinator = session.rank() == mpi_protocol::kCoordinator;
-  const RowTask task = [&steps](std::size_t index) { return steps.run_task(index); };
+  const RowTaskFactory task = [&steps] { return steps.thread_task(); };
 
   const StepResult loaded = attempt([&] { steps.load(); });
   const std::vector<int> load_statuses = statuses_of_all(session, loaded);

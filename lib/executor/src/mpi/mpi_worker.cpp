@@ -44,7 +44,7 @@ class CoordinatorLink final : public TaskSource, public RowSink {
 
 }  // namespace
 
-void work_for_coordinator(const RowTask& task, const PoolOptions& pool) {
+void work_for_coordinator(const RowTaskFactory& task, const PoolOptions& pool) {
   CoordinatorLink coordinator;
   std::exception_ptr failure;
   try {

@@ -10,6 +10,6 @@ namespace dcmstress::executor {
 /// hands out no more work or `pool.stop` is raised, then tells it that this
 /// rank is done (also when the pool failed).
 /// @throws the pool's failure, after telling the coordinator.
-void work_for_coordinator(const RowTask& task, const PoolOptions& pool);
+void work_for_coordinator(const RowTaskFactory& task, const PoolOptions& pool);
 
 }  // namespace dcmstress::executor

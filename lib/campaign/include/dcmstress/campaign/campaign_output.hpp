@@ -60,6 +60,7 @@ struct RunInfo {
   executor::Shard shard;
   executor::RunReport report;
   bool interrupted = false;
+  bool shared_prefix = false;  ///< episodes branched from shared prefixes (shared_prefix.hpp)
 };
 
 /// manifest.json.

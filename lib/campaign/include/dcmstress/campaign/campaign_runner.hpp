@@ -7,6 +7,7 @@
 /// the sink of their rows.
 
 #include <cstddef>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -28,6 +29,13 @@ using RunObserver = executor::Observer<EpisodeRecord>;
 /// it throws, a record of outcome `error` with the message as reason.
 EpisodeRecord run_campaign_episode(const robot::RobotAssets& robot, const CampaignSpec& spec, std::size_t index,
                                    const std::optional<std::size_t>& inject_failure);
+
+/// Runs an episode from its spec (run_episode, or the branch of a shared prefix).
+using EpisodeRunner = std::function<episode::EpisodeResult(const episode::EpisodeSpec&)>;
+
+/// The record of episode `index` run by `run`, as run_campaign_episode() makes it.
+EpisodeRecord campaign_record(const CampaignSpec& spec, std::size_t index,
+                              const std::optional<std::size_t>& inject_failure, const EpisodeRunner& run);
 
 /// The episodes of the shard that are not among the journal's records.
 /// @throws dcmstress::InputError if the journal holds episodes outside the shard.

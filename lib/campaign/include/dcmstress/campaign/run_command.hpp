@@ -29,6 +29,7 @@ struct RunRequest {
   executor::MpiLaunch mpi;                    ///< run as a rank of an MPI job when active()
   bool quiet = false;                         ///< no progress on stderr
   std::optional<std::size_t> inject_failure;  ///< test hook: this episode throws instead of running
+  bool shared_prefix = true;                  ///< simulate what episodes share once (shared_prefix.hpp)
   std::string command_line;                   ///< for the manifest
 };
 

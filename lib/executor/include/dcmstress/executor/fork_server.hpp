@@ -18,11 +18,11 @@
 /// thread, and end with _exit (no atexit handlers, no flush of buffers
 /// copied from the parent).
 
+#include <sys/types.h>
+
 #include <functional>
 #include <string>
 #include <string_view>
-
-#include <sys/types.h>
 
 namespace dcmstress::executor {
 

@@ -43,9 +43,11 @@ class MpiRunSteps {
   virtual ~MpiRunSteps() = default;
   /// Every rank: loads and checks the input.
   virtual void load() = 0;
-  /// Every rank, after load(): runs a task and returns its journal row, line
-  /// break included (thread-safe; it must not throw for what happens inside the task).
-  virtual std::string run_task(std::size_t index) = 0;
+  /// Every rank, after load(): the task of one pool thread, which runs a task
+  /// and returns its journal row, line break included (called once on each
+  /// thread, as RowTaskFactory; the task must not throw for what happens
+  /// inside it).
+  virtual RowTask thread_task() = 0;
   /// Rank 0, once every rank has loaded: prepares the output folder, writes
   /// the manifest (with the number of ranks) and returns what the run has to do.
   virtual PendingTasks open_output(std::size_t ranks) = 0;

@@ -47,10 +47,18 @@ struct PoolOptions {
 /// Runs task `index`; called from any pool thread.
 using Task = std::function<void(std::size_t index)>;
 
+/// Makes the task of one pool thread: called on each thread once, before
+/// its first task, so a task may keep state between the tasks of its thread
+/// (it is destroyed on that thread when the pool ends).
+using TaskFactory = std::function<Task()>;
+
 /// Runs tasks from `source` on `options.threads` threads until the source is
 /// empty or `stop` is raised; returns when all are done. An exception of the
 /// source or of a task stops every thread from starting another task.
 /// @throws the first such exception, once every thread has stopped.
+void run_task_pool(TaskSource& source, const TaskFactory& make_task, const PoolOptions& options);
+
+/// run_task_pool with the same task on every thread.
 void run_task_pool(TaskSource& source, const Task& task, const PoolOptions& options);
 
 /// Runs task `index` and returns its journal row, line break included; called from any pool thread.
@@ -64,7 +72,13 @@ class RowSink {
   virtual void finished(std::string row) = 0;
 };
 
+/// Makes the row task of one pool thread (as TaskFactory).
+using RowTaskFactory = std::function<RowTask()>;
+
 /// run_task_pool with each task's row handed to `sink`.
+void run_row_pool(TaskSource& source, const RowTaskFactory& make_task, RowSink& sink, const PoolOptions& options);
+
+/// run_row_pool with the same task on every thread.
 void run_row_pool(TaskSource& source, const RowTask& task, RowSink& sink, const PoolOptions& options);
 
 }  // namespace dcmstress::executor
