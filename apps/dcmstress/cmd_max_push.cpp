@@ -19,7 +19,7 @@ namespace {
 struct MaxPushOptions {
   std::string file, out;
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-  bool resume = false, force = false, quiet = false;
+  bool resume = false, force = false, quiet = false, no_shared_prefix = false;
   std::optional<std::string> engine;
   std::string command_line;  ///< for the manifest
 };
@@ -33,6 +33,7 @@ void max_push(const MaxPushOptions& o) {
   request.threads = o.threads;
   request.engine = o.engine;
   request.quiet = o.quiet;
+  request.shared_prefix = !o.no_shared_prefix;
   request.command_line = o.command_line;
   maxpush::max_push_command(request, std::cout);
 }
@@ -61,10 +62,13 @@ void add_max_push_command(CLI::App& app) {
   cmd->add_flag("--resume", o->resume, "continue the searches of this campaign in --out (after a kill or Ctrl-C)");
   cmd->add_flag("--force", o->force, "replace the results in --out");
   cmd->add_flag("-q,--quiet", o->quiet, "no progress on stderr");
+  cmd->add_flag("--no-shared-prefix", o->no_shared_prefix,
+                "simulate every trial from the start; by default the trials of a strategy simulate the walk\n"
+                "before their push once per thread (the results are the same)");
   cmd->callback([o] {
     o->command_line = "dcmstress max-push " + o->file + " --out " + o->out + " -j " + std::to_string(o->threads) +
                       (o->engine ? " --engine " + *o->engine : "") + (o->resume ? " --resume" : "") +
-                      (o->force ? " --force" : "");
+                      (o->force ? " --force" : "") + (o->no_shared_prefix ? " --no-shared-prefix" : "");
     max_push(*o);
   });
 }

@@ -17,6 +17,7 @@ add_library(dcmstress_maxpush STATIC
   src/max_push_search.cpp
   src/max_push_spec.cpp
   src/max_push_toml.cpp
+  src/trial_runner.cpp
 )
 add_library(dcmstress::maxpush ALIAS dcmstress_maxpush)
 target_include_directories(dcmstress_maxpush PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -5,13 +5,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <csignal>
 #include <filesystem>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <unistd.h>
 
 #include "dcmstress/executor/fork_server.hpp"
 

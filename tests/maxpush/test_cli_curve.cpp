@@ -1,6 +1,6 @@
 // `dcmstress max-push` with method = "curve" on a tiny real search (3-step
 // walk, 2 strategies x 1 direction, a coarse bisection and one round of 2
-// impulses): -j 1 and -j 2 give byte-identical results; Ctrl-C (status 130)
+// impulses): -j 1, -j 2 and a run without shared prefixes give byte-identical results; Ctrl-C (status 130)
 // then --resume gives them too, also with nuisance draws (their columns in
 // the journal, their distributions in the report); bad curve keys exit with
 // status 2 naming the key and write nothing.
@@ -57,6 +57,9 @@ TEST_CASE("max-push curve: -j 1, -j 2 and Ctrl-C then --resume give byte-identic
   curve_ok(file, one, "-j 1");
   curve_ok(file, two, "-j 2");
   require_same_results(one, two);
+  const fs::path alone = scratch_dir() / "c-alone";
+  curve_ok(file, alone, "-j 1 --no-shared-prefix");
+  require_same_results(one, alone);
   const std::string csv = read_file(one / "curves.csv");
   CHECK(csv.starts_with("strategy,engine,direction_deg,step,support,offset,campaign_timing,episodes,errors,levels,"
                         "falls,censored,flag,j10,"));
@@ -100,6 +103,8 @@ TEST_CASE("max-push curve with nuisances: -j 1, -j 2 and Ctrl-C then --resume gi
   const fs::path one = scratch_dir() / "n1", two = scratch_dir() / "n2";
   curve_ok(file, one, "-j 1");
   curve_ok(file, two, "-j 2");
+  const fs::path alone = scratch_dir() / "n-alone";
+  curve_ok(file, alone, "-j 2 --no-shared-prefix");
   const auto same = [](const fs::path& a, const fs::path& b) {
     require_same_files(a, b,
                        {"curves.csv", "curve_ratios.csv", "curve_summary.json", "report.md", "curves.svg",
@@ -107,6 +112,7 @@ TEST_CASE("max-push curve with nuisances: -j 1, -j 2 and Ctrl-C then --resume gi
     CHECK(sorted_lines(a / "curve_journal.csv") == sorted_lines(b / "curve_journal.csv"));
   };
   same(one, two);
+  same(one, alone);
   const std::string journal = read_file(one / "curve_journal.csv");
   CHECK(journal.starts_with("search,trial,impulse,offset,push.duration,gait.t_ss,outcome,reason\n0,0,4,"));
   CHECK(count_lines(one / "curve_journal.csv") == 1 + 10);

@@ -1,6 +1,6 @@
 // `dcmstress max-push` and `check` of max pushes on a tiny real search
 // (3-step walk after 0.5 s standing, 2 strategies x 2 directions x 2 push timings, a coarse
-// tolerance): -j 1 and -j 2 give byte-identical results; Ctrl-C (status
+// tolerance): -j 1, -j 2 and a run without shared prefixes give byte-identical results; Ctrl-C (status
 // 130) and --resume give them too; check passes against itself and fails
 // against a higher baseline; bad input exits with status 2 naming the key
 // and writes nothing.
@@ -52,6 +52,12 @@ TEST_CASE("max-push: -j 1, -j 2 and Ctrl-C then --resume give byte-identical res
   search_ok(file, one, "-j 1");
   search_ok(file, two, "-j 2");
   require_same_results(one, two);
+  // Shared prefixes (the default) against every trial simulated from the start.
+  const fs::path alone = scratch_dir() / "alone";
+  search_ok(file, alone, "-j 2 --no-shared-prefix");
+  require_same_results(one, alone);
+  CHECK_THAT(read_file(one / "manifest.json"), Contains("\"shared_prefix\": true"));
+  CHECK_THAT(read_file(alone / "manifest.json"), Contains("\"shared_prefix\": false"));
   const std::string csv = read_file(one / "max_push.csv");
   CHECK(csv.starts_with(
       "strategy,engine,direction_deg,step,support,offset,campaign_timing,phase_sample,max_recovered,min_fell,"

@@ -177,10 +177,9 @@ struct EpisodeRun::State {
     if (member.push) {
       check_perturbation(member.push->force, "push");
       const double t0 = b.timeline.push->first;
-      b.sim.add_link_force(sim::LinkForce::from_impulse(member.push->link, member.push->force.point,
-                                                        impulse_W(member.push->force, b.plan, b.timing,
-                                                                  t0 - member.stand_time),
-                                                        t0, member.push->force.duration));
+      b.sim.add_link_force(sim::LinkForce::from_impulse(
+          member.push->link, member.push->force.point,
+          impulse_W(member.push->force, b.plan, b.timing, t0 - member.stand_time), t0, member.push->force.duration));
     }
     if (member.swing_disturbance) {
       const SwingDisturbance& d = *member.swing_disturbance;

@@ -3,39 +3,47 @@
 #include <algorithm>
 #include <exception>
 #include <map>
+#include <memory>
 #include <mutex>
-#include <numeric>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <utility>
 
 #include "dcmstress/campaign/counter_random.hpp"
-#include "dcmstress/episode/run_episode.hpp"
 #include "dcmstress/executor/task_pool.hpp"
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/io/csv_fields.hpp"
+#include "dcmstress/maxpush/trial_runner.hpp"
 
 namespace dcmstress::maxpush {
 namespace {
 
 using TrialKey = std::pair<std::size_t, std::size_t>;  // search, trial
 
-CurveRecord run_trial(const robot::RobotAssets& robot, const MaxPushSpec& spec, std::size_t index, double impulse,
-                      std::size_t trial) {
-  CurveRecord record{index,
-                     trial,
-                     impulse,
-                     jittered_offset(spec, index, trial),
-                     episode::Outcome::Error,
-                     {},
-                     nuisance_values(spec, index, trial)};
-  try {
-    const episode::EpisodeResult result = episode::run_episode(robot, curve_episode(spec, index, impulse, trial));
-    record.outcome = result.outcome;
-    record.reason = result.reason;
-  } catch (const std::exception& e) {
-    record.reason = e.what();
-  }
-  return record;
+/// "index trial impulse", a trial's request (the impulse in round-trip text).
+std::string trial_request(std::size_t index, std::size_t trial, double impulse) {
+  return std::to_string(index) + " " + std::to_string(trial) + " " + io::round_trip_text(impulse);
+}
+
+/// The episode of a trial's request.
+episode::EpisodeSpec trial_episode(const MaxPushSpec& spec, std::string_view request) {
+  const std::size_t first = request.find(' '), second = request.find(' ', first + 1);
+  return curve_episode(spec, std::stoul(std::string(request.substr(0, first))),
+                       std::stod(std::string(request.substr(second + 1))),
+                       std::stoul(std::string(request.substr(first + 1, second - first - 1))));
+}
+
+CurveRecord run_trial(const MaxPushSpec& spec, TrialRunner& trials, long shared_steps, std::size_t index,
+                      double impulse, std::size_t trial) {
+  const TrialOutcome ended = trials.run(trial_request(index, trial, impulse), shared_steps);
+  return {index,
+          trial,
+          impulse,
+          jittered_offset(spec, index, trial),
+          ended.outcome,
+          ended.reason,
+          nuisance_values(spec, index, trial)};
 }
 
 /// Why a journalled trial is not this campaign's; empty if it is.
@@ -104,8 +112,9 @@ CurveReport run_curves(const robot::RobotAssets& robot, const MaxPushSpec& spec,
     failed = true;
   };
 
-  const executor::Task search = [&](std::size_t index) {
+  const auto search = [&](std::size_t index, TrialRunner& trials) {
     if (failed) return;
+    const long shared_steps = options.shared_prefix ? search_shared_steps(spec, robot, index) : 0;
     CurveRow row{index, search_point(spec, index), {}, 0};
     std::size_t ran = 0;
     const CurveTrialFn trial = [&](double impulse, std::size_t number) -> std::optional<bool> {
@@ -118,7 +127,7 @@ CurveReport run_curves(const robot::RobotAssets& robot, const MaxPushSpec& spec,
         outcome = it->second.outcome;
       } else {
         if (stopping()) return std::nullopt;
-        const CurveRecord record = run_trial(robot, spec, index, impulse, number);
+        const CurveRecord record = run_trial(spec, trials, shared_steps, index, impulse, number);
         try {
           journal.append(record);
         } catch (...) {
@@ -139,10 +148,14 @@ CurveReport run_curves(const robot::RobotAssets& robot, const MaxPushSpec& spec,
     report.rows.push_back(row);
     if (options.observer) options.observer->on_result(report.rows.back(), report.rows.size(), report.total);
   };
-  std::vector<std::size_t> all(report.total);
-  std::iota(all.begin(), all.end(), std::size_t{0});
-  executor::TaskQueue queue(std::move(all));
-  executor::run_task_pool(queue, search, {options.threads, options.stop});
+  executor::TaskQueue queue(searches_by_prefix(spec, robot));
+  const executor::TaskFactory thread_task = [&]() -> executor::Task {
+    auto trials = std::make_shared<TrialRunner>(robot, options.shared_prefix, [&spec](std::string_view request) {
+      return trial_episode(spec, request);
+    });
+    return [&search, trials](std::size_t index) { search(index, *trials); };
+  };
+  executor::run_task_pool(queue, thread_task, {options.threads, options.stop});
   if (failure) std::rethrow_exception(failure);
   std::sort(report.rows.begin(), report.rows.end(),
             [](const CurveRow& a, const CurveRow& b) { return a.index < b.index; });

@@ -18,6 +18,7 @@
 #include "dcmstress/maxpush/max_push_runner.hpp"
 #include "dcmstress/maxpush/max_push_toml.hpp"
 #include "dcmstress/robot/robot_assets.hpp"
+#include "dcmstress/sim/engine_kind.hpp"
 
 namespace dcmstress::maxpush {
 namespace {
@@ -33,7 +34,8 @@ MethodRun run_bisections(const MaxPushRequest& request, const MaxPushSpec& spec,
                          MaxPushJournal& journal, const std::atomic<bool>& stop) {
   MethodRun run{0, 0, 0, {}, "max_push_journal.csv"};
   MaxPushProgress progress(request.quiet);
-  const MaxPushReport report = run_max_push(robot, spec, journal, {request.threads, &stop, &progress});
+  const MaxPushReport report =
+      run_max_push(robot, spec, journal, {request.threads, &stop, &progress, request.shared_prefix});
   run.total = report.total, run.done = report.rows.size(), run.episodes_run = report.episodes_run;
   if (report.complete()) {
     write_max_push_results(request.out, spec, report.rows);
@@ -46,7 +48,8 @@ MethodRun run_curve_searches(const MaxPushRequest& request, const MaxPushSpec& s
                              CurveJournal& journal, const std::atomic<bool>& stop) {
   MethodRun run{0, 0, 0, {}, "curve_journal.csv"};
   CurveProgress progress(request.quiet);
-  const CurveReport report = run_curves(robot, spec, journal, {request.threads, &stop, &progress});
+  const CurveReport report =
+      run_curves(robot, spec, journal, {request.threads, &stop, &progress, request.shared_prefix});
   run.total = report.total, run.done = report.rows.size(), run.episodes_run = report.episodes_run;
   if (report.complete()) {
     write_curve_results(request.out, spec, report.rows);
@@ -77,6 +80,7 @@ void max_push_command(const MaxPushRequest& request, std::ostream& out) {
   info.command = request.command_line;
   info.started = executor::utc_now();
   info.threads = request.threads;
+  info.shared_prefix = request.shared_prefix && sim::simulates_whole_body(spec.campaign.base.engine);
   write_max_push_manifest(request.out, spec, info);
 
   MethodRun run;

@@ -178,7 +178,8 @@ void write_max_push_manifest(const fs::path& out, const MaxPushSpec& spec, const
             {"searches", search_count(spec)},
             {"searches_done", info.searches_done},
             {"episodes_run_now", info.episodes_run},
-            {"interrupted", info.interrupted}});
+            {"interrupted", info.interrupted},
+            {"shared_prefix", info.shared_prefix}});
   io::write_file_atomically(out / "manifest.json", j.dump(2) + "\n");
 }
 

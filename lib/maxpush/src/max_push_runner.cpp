@@ -3,30 +3,32 @@
 #include <algorithm>
 #include <exception>
 #include <map>
+#include <memory>
 #include <mutex>
-#include <numeric>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <utility>
 
-#include "dcmstress/episode/run_episode.hpp"
 #include "dcmstress/executor/task_pool.hpp"
+#include "dcmstress/io/csv_fields.hpp"
+#include "dcmstress/maxpush/trial_runner.hpp"
 
 namespace dcmstress::maxpush {
 namespace {
 
 using TrialKey = std::pair<std::size_t, double>;  // search, impulse
 
-TrialRecord run_trial(const robot::RobotAssets& robot, const MaxPushSpec& spec, std::size_t index, double impulse) {
-  TrialRecord record{index, impulse, episode::Outcome::Error, {}};
-  try {
-    const episode::EpisodeResult result =
-        episode::run_episode(robot, search_episode(spec, search_point(spec, index), impulse));
-    record.outcome = result.outcome;
-    record.reason = result.reason;
-  } catch (const std::exception& e) {
-    record.reason = e.what();
-  }
-  return record;
+/// "index impulse", a trial's request (the impulse in round-trip text).
+std::string trial_request(std::size_t index, double impulse) {
+  return std::to_string(index) + " " + io::round_trip_text(impulse);
+}
+
+/// The episode of a trial's request.
+episode::EpisodeSpec trial_episode(const MaxPushSpec& spec, std::string_view request) {
+  const std::size_t space = request.find(' ');
+  const std::size_t index = std::stoul(std::string(request.substr(0, space)));
+  return search_episode(spec, search_point(spec, index), std::stod(std::string(request.substr(space + 1))));
 }
 
 }  // namespace
@@ -43,8 +45,9 @@ MaxPushReport run_max_push(const robot::RobotAssets& robot, const MaxPushSpec& s
   std::mutex mutex;            // guards report and failure
   const auto stopping = [&] { return failed.load() || (options.stop && options.stop->load()); };
 
-  const executor::Task search = [&](std::size_t index) {
+  const auto search = [&](std::size_t index, TrialRunner& trials) {
     if (failed) return;
+    const long shared_steps = options.shared_prefix ? search_shared_steps(spec, robot, index) : 0;
     SearchRow row{index, search_point(spec, index), {}, 0};
     std::size_t ran = 0;
     const ImpulseTrial trial = [&](double impulse) -> std::optional<bool> {
@@ -53,7 +56,8 @@ MaxPushReport run_max_push(const robot::RobotAssets& robot, const MaxPushSpec& s
         outcome = it->second;
       } else {
         if (stopping()) return std::nullopt;
-        const TrialRecord record = run_trial(robot, spec, index, impulse);
+        const TrialOutcome ended = trials.run(trial_request(index, impulse), shared_steps);
+        const TrialRecord record{index, impulse, ended.outcome, ended.reason};
         try {
           journal.append(record);
         } catch (...) {
@@ -76,10 +80,14 @@ MaxPushReport run_max_push(const robot::RobotAssets& robot, const MaxPushSpec& s
     report.rows.push_back(row);
     if (options.observer) options.observer->on_result(row, report.rows.size(), report.total);
   };
-  std::vector<std::size_t> all(report.total);
-  std::iota(all.begin(), all.end(), std::size_t{0});
-  executor::TaskQueue queue(std::move(all));
-  executor::run_task_pool(queue, search, {options.threads, options.stop});
+  executor::TaskQueue queue(searches_by_prefix(spec, robot));
+  const executor::TaskFactory thread_task = [&]() -> executor::Task {
+    auto trials = std::make_shared<TrialRunner>(robot, options.shared_prefix, [&spec](std::string_view request) {
+      return trial_episode(spec, request);
+    });
+    return [&search, trials](std::size_t index) { search(index, *trials); };
+  };
+  executor::run_task_pool(queue, thread_task, {options.threads, options.stop});
   if (failure) std::rethrow_exception(failure);
   std::sort(report.rows.begin(), report.rows.end(),
             [](const SearchRow& a, const SearchRow& b) { return a.index < b.index; });

@@ -38,6 +38,7 @@ struct CurveRunOptions {
   unsigned threads = 1;
   const std::atomic<bool>* stop = nullptr;  ///< when set, no new episode starts; running ones finish
   CurveObserver* observer = nullptr;
+  bool shared_prefix = true;  ///< branch trials from shared prefixes (trial_runner.hpp)
 };
 
 struct CurveReport {

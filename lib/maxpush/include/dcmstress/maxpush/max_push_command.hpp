@@ -22,6 +22,7 @@ struct MaxPushRequest {
   executor::ExistingResults existing = executor::ExistingResults::Refuse;
   std::optional<std::string> engine;  ///< --engine: replaces the campaign file's engine
   bool quiet = false;                 ///< no progress on stderr
+  bool shared_prefix = true;          ///< branch trials from shared prefixes (trial_runner.hpp)
   std::string command_line;           ///< for the manifest
 };
 

@@ -40,6 +40,7 @@ struct MaxPushRunInfo {
   unsigned threads = 1;
   std::size_t searches_done = 0, episodes_run = 0;
   bool interrupted = false;
+  bool shared_prefix = false;  ///< trials branched from shared prefixes (trial_runner.hpp)
 };
 
 /// manifest.json.

@@ -3,7 +3,8 @@
 /// Runs the searches of a max-push spec on a pool of threads, each thread
 /// taking the next search (strategy x direction x timing) as it frees up;
 /// a search's episodes run one after the other (each bisection step needs
-/// the outcome before it). Every episode is the real episode::run_episode and ends
+/// the outcome before it), alone or branched from the thread's shared prefix
+/// (trial_runner.hpp). Every episode is the real episode::run_episode and ends
 /// as soon as its outcome is decided; one that throws counts as `error`,
 /// which the search treats as not recovered. Results depend only on the
 /// spec, never on threads or order.
@@ -35,6 +36,7 @@ struct MaxPushRunOptions {
   unsigned threads = 1;
   const std::atomic<bool>* stop = nullptr;  ///< when set, no new episode starts; running ones finish
   MaxPushObserver* observer = nullptr;
+  bool shared_prefix = true;  ///< branch trials from shared prefixes (trial_runner.hpp)
 };
 
 struct MaxPushReport {
