@@ -15,3 +15,5 @@ target_compile_definitions(bench_control_tick PRIVATE DCMSTRESS_SOURCE_DIR="${PR
 dcmstress_bench(bench_engines SOURCES bench_engines.cpp LIBS dcmstress::episode dcmstress::test_toro)
 target_include_directories(bench_engines PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim)
 target_compile_definitions(bench_engines PRIVATE DCMSTRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+dcmstress_bench(bench_fork SOURCES bench_fork.cpp LIBS dcmstress::episode dcmstress::executor dcmstress::test_toro)
+target_compile_definitions(bench_fork PRIVATE DCMSTRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,6 +13,8 @@ dcmstress_test(test_campaign_campaign_output SOURCES test_campaign_output.cpp
 # TORO's assets for run_campaign_episode (an injected failure: no episode runs).
 dcmstress_test(test_campaign_campaign_runner SOURCES test_campaign_runner.cpp
   LIBS dcmstress::campaign dcmstress::test_cli dcmstress::test_toro LABELS unit)
+dcmstress_test(test_campaign_shared_prefix SOURCES test_shared_prefix.cpp
+  LIBS dcmstress::campaign dcmstress::test_toro LABELS unit)
 # Runs the built CLI on small real campaigns.
 dcmstress_cli_test(test_campaign_cli_run SOURCES test_cli_run.cpp)
 # Journals, locks and failed writes through the CLI.

@@ -1,5 +1,6 @@
 // `mpirun -n N dcmstress run` on the small campaigns of test_cli_run.cpp:
-// the result files equal those of -j 1, -j 2 and two merged shards; an
+// the result files equal those of -j 1 without shared prefixes, -j 2 and
+// two merged shards (ranks share prefixes, each on its own trunks); an
 // injected failure on any rank is recorded as error; an MPI run stopped
 // with SIGUSR2 and a journal cut short are completed by --resume under
 // mpirun.
@@ -37,7 +38,7 @@ void mpirun_ok(int ranks, const std::string& file, const fs::path& out, const st
 TEST_CASE("-j 1, -j 2, two merged shards and mpirun -n 2 give byte-identical results", "[cli][campaign][mpi]") {
   const std::string file = write_file("small.toml", kCampaign);
   const fs::path one = scratch_dir() / "j1", two = scratch_dir() / "j2", mpi = scratch_dir() / "mpi";
-  run_ok(file, one, "-j 1");
+  run_ok(file, one, "-j 1 --no-shared-prefix");
   run_ok(file, two, "-j 2");
   mpirun_ok(2, file, mpi, "-j 1");
   require_same_results(one, two);

@@ -1,6 +1,7 @@
 #include "dcmstress/campaign/shared_prefix.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <exception>
 #include <string_view>
 
@@ -15,15 +16,24 @@ namespace {
 /// Whether a parameter sets a perturbation (a branch) rather than the walk (the prefix).
 bool perturbs(const Parameter& p) { return p.target != ParameterTarget::Gait; }
 
+/// FNV-1a over the bytes of a 64-bit word.
+std::uint64_t mix_in(std::uint64_t hash, std::uint64_t word) {
+  for (int byte = 0; byte < 8; ++byte) {
+    hash ^= (word >> (8 * byte)) & 0xff;
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
 }  // namespace
 
 PrefixPlace prefix_place(const CampaignSpec& spec, const robot::RobotAssets& robot, std::size_t index) {
   const std::size_t strategy = index % spec.strategies.size();
   const std::vector<double> values = case_values(spec, index / spec.strategies.size());
   PrefixPlace place;
-  place.key.strategy = strategy;
+  place.key = mix_in(0xcbf29ce484222325ULL, strategy);
   for (std::size_t k = 0; k < spec.parameters.size(); ++k)
-    if (!perturbs(spec.parameters[k])) place.key.values.push_back(values[k]);
+    if (!perturbs(spec.parameters[k])) place.key = mix_in(place.key, std::bit_cast<std::uint64_t>(values[k]));
   try {
     place.steps = episode::shared_steps(robot, episode_spec(spec, strategy, values));
   } catch (const std::exception&) {
@@ -34,15 +44,23 @@ PrefixPlace prefix_place(const CampaignSpec& spec, const robot::RobotAssets& rob
 
 std::vector<std::size_t> order_by_prefix(const CampaignSpec& spec, const robot::RobotAssets& robot,
                                          std::vector<std::size_t> indices) {
-  std::vector<std::pair<PrefixPlace, std::size_t>> placed;
-  placed.reserve(indices.size());
-  for (const std::size_t index : indices) placed.emplace_back(prefix_place(spec, robot, index), index);
-  std::sort(placed.begin(), placed.end(), [](const auto& a, const auto& b) {
-    if (a.first.key != b.first.key) return a.first.key < b.first.key;
-    if (a.first.steps != b.first.steps) return a.first.steps < b.first.steps;
-    return a.second < b.second;
-  });
-  for (std::size_t k = 0; k < placed.size(); ++k) indices[k] = placed[k].second;
+  struct Placed {
+    std::uint64_t key;
+    long steps;
+    std::size_t index;
+    auto operator<=>(const Placed&) const = default;
+  };
+  std::vector<Placed> window;
+  for (std::size_t begin = 0; begin < indices.size(); begin += kPrefixOrderWindow) {
+    const std::size_t end = std::min(indices.size(), begin + kPrefixOrderWindow);
+    window.clear();
+    for (std::size_t k = begin; k < end; ++k) {
+      const PrefixPlace place = prefix_place(spec, robot, indices[k]);
+      window.push_back({place.key, place.steps, indices[k]});
+    }
+    std::sort(window.begin(), window.end());
+    for (std::size_t k = begin; k < end; ++k) indices[k] = window[k - begin].index;
+  }
   return indices;
 }
 

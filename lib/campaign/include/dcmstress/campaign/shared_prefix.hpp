@@ -10,6 +10,7 @@
 /// another's prefix. Results are those of unshared runs, at any parallelism.
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,24 +21,25 @@
 
 namespace dcmstress::campaign {
 
-/// What members of one prefix share: the strategy and the values of the
-/// parameters that are not a perturbation's (the gait's).
-struct PrefixKey {
-  std::size_t strategy = 0;
-  std::vector<double> values;
-  auto operator<=>(const PrefixKey&) const = default;
-};
-
-/// The episode's prefix key, and the physics steps it can share (episode::shared_steps).
+/// Where an episode goes among the prefixes: a key that members of one
+/// prefix share (a hash of the strategy and of the values of the parameters
+/// that are not a perturbation's, the gait's: equal prefixes have equal
+/// keys; a collision costs only a new trunk, as the trunk compares the
+/// prefixes themselves), and the physics steps it can share (episode::shared_steps).
 struct PrefixPlace {
-  PrefixKey key;
+  std::uint64_t key = 0;
   long steps = 0;
   bool alone = false;  ///< its spec cannot be built: it runs by itself, to raise the error as without sharing
 };
 
 PrefixPlace prefix_place(const CampaignSpec& spec, const robot::RobotAssets& robot, std::size_t index);
 
-/// The episode indices ordered by prefix key, then shared steps, then index.
+/// Episodes ordered within each run of kPrefixOrderWindow: by key, shared steps, index.
+inline constexpr std::size_t kPrefixOrderWindow = 65536;
+
+/// The episode indices, each consecutive run of kPrefixOrderWindow of them
+/// ordered by prefix key, then shared steps, then index (the windows bound
+/// the memory ordering takes: 24 bytes an episode of one window).
 std::vector<std::size_t> order_by_prefix(const CampaignSpec& spec, const robot::RobotAssets& robot,
                                          std::vector<std::size_t> indices);
 
