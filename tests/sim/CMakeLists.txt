@@ -32,3 +32,7 @@ foreach(gait long longer backward fast lateral turning)
 endforeach()
 add_test(NAME test_sim_mujoco_push COMMAND test_sim_mujoco_episodes "[push]" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_sim_mujoco_push PROPERTIES LABELS sim)
+
+# Today's MJCF text and trajectories, stored: a default world reproduces them bit for bit.
+dcmstress_test(test_sim_world_default SOURCES test_world_default.cpp LIBS dcmstress::sim LABELS unit)
+target_include_directories(test_sim_world_default PRIVATE ${SIM_PRIVATE})
