@@ -9,7 +9,6 @@ add_library(dcmstress_campaign STATIC
   src/campaign_progress.cpp
   src/campaign_runner.cpp
   src/campaign_toml.cpp
-  src/counter_random.cpp
   src/episode_journal.cpp
   src/episode_record.cpp
   src/indicator_table.cpp
