@@ -10,6 +10,7 @@ find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 add_library(dcmstress_sim
   src/bullet_backend.cpp
   src/bullet_contacts.cpp
+  src/bullet_ground.cpp
   src/bullet_world.cpp
   src/engine_kind.cpp
   src/contact_sensing.cpp
@@ -18,11 +19,13 @@ add_library(dcmstress_sim
   src/lip_world.cpp
   src/mujoco_backend.cpp
   src/mujoco_model.cpp
+  src/mujoco_world.cpp
   src/perturbation.cpp
   src/robot_description.cpp
   src/simulator.cpp
   src/state_mapping.cpp
-  src/support_polygon.cpp)
+  src/support_polygon.cpp
+  src/world.cpp)
 add_library(dcmstress::sim ALIAS dcmstress_sim)
 target_include_directories(dcmstress_sim
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

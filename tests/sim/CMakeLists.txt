@@ -36,3 +36,8 @@ set_tests_properties(test_sim_mujoco_push PROPERTIES LABELS sim)
 # Today's MJCF text and trajectories, stored: a default world reproduces them bit for bit.
 dcmstress_test(test_sim_world_default SOURCES test_world_default.cpp LIBS dcmstress::sim LABELS unit)
 target_include_directories(test_sim_world_default PRIVATE ${SIM_PRIVATE})
+# The static world (boxes, a raised ground, height fields, obstacles) on a one-sole block.
+dcmstress_test(test_sim_world SOURCES test_world.cpp LIBS dcmstress::sim LABELS unit)
+dcmstress_test(test_sim_world_validation SOURCES test_world_validation.cpp LIBS dcmstress::sim LABELS unit)
+dcmstress_test(test_sim_toro_world SOURCES test_toro_world.cpp
+  LIBS dcmstress::sim dcmstress::model dcmstress::test_toro LABELS sim)

@@ -86,7 +86,7 @@ TEST_CASE("the default world writes today's MJCF text", "[sim][world]") {
   foot_of_segment[robot.links.at("l_foot").segment] = 0;
   foot_of_segment[robot.links.at("r_foot").segment] = 1;
   check_golden("tests/sim/data/world_default.xml",
-               mujoco_mjcf(robot, toro_like(EngineKind::kMujoco), foot_of_segment));
+               mujoco_mjcf(robot, toro_like(EngineKind::kMujoco), World{}, foot_of_segment));
 }
 
 TEST_CASE("the default world gives today's trajectory bit for bit", "[sim][world]") {

@@ -30,6 +30,7 @@ inline SimConfig on_engine(EngineKind engine) {
 
 inline constexpr const char* kMiniBiped = "tests/sim/data/mini_biped.urdf";
 inline constexpr const char* kSled = "tests/sim/data/sled.urdf";
+inline constexpr const char* kBlock = "tests/sim/data/block.urdf";
 
 inline urdf::ModelInterfaceSharedPtr load_urdf(const std::filesystem::path& path) {
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path.string());

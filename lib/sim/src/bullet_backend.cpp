@@ -18,12 +18,16 @@ namespace {
 
 class BulletBackend final : public PhysicsBackend {
  public:
-  BulletBackend(const RobotDescription& robot, const SimConfig& config, const std::vector<int>& foot_of_segment,
-                int num_feet)
-      : robot_(robot), config_(config), foot_of_segment_(foot_of_segment), sensor_(num_feet) {}
+  BulletBackend(const RobotDescription& robot, const SimConfig& config, const World& world,
+                const std::vector<int>& foot_of_segment, int num_feet)
+      : robot_(robot),
+        config_(config),
+        world_description_(world),
+        foot_of_segment_(foot_of_segment),
+        sensor_(num_feet) {}
 
   void reset(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0) override {
-    world_ = build_world(robot_, config_, foot_of_segment_);
+    world_ = build_world(robot_, config_, world_description_, foot_of_segment_);
     write_state(robot_, q0, v0, *world_->body);
     world_->body->forwardKinematics(scratch_rot_, scratch_pos_);
     world_->body->updateCollisionObjectWorldTransforms(scratch_rot_, scratch_pos_);
@@ -49,7 +53,7 @@ class BulletBackend final : public PhysicsBackend {
     body.forwardKinematics(scratch_rot_, scratch_pos_);
     read_com_frames(body, X_W_com_);
     sensor_.begin_substep();
-    return accumulate_bullet_contacts(*world_->dispatcher, *world_->ground, foot_of_segment_, sensor_);
+    return accumulate_bullet_contacts(*world_->dispatcher, foot_of_segment_, sensor_);
   }
 
   void finish_step(double dt, const std::vector<Eigen::Vector3d>& p_W_foot,
@@ -83,6 +87,7 @@ class BulletBackend final : public PhysicsBackend {
  private:
   const RobotDescription& robot_;
   const SimConfig& config_;
+  const World& world_description_;
   const std::vector<int>& foot_of_segment_;
   ContactSensor sensor_;
   std::unique_ptr<BulletWorld> world_;
@@ -94,8 +99,9 @@ class BulletBackend final : public PhysicsBackend {
 }  // namespace
 
 std::unique_ptr<PhysicsBackend> make_bullet_backend(const RobotDescription& robot, const SimConfig& config,
-                                                    const std::vector<int>& foot_of_segment, int num_feet) {
-  return std::make_unique<BulletBackend>(robot, config, foot_of_segment, num_feet);
+                                                    const World& world, const std::vector<int>& foot_of_segment,
+                                                    int num_feet) {
+  return std::make_unique<BulletBackend>(robot, config, world, foot_of_segment, num_feet);
 }
 
 }  // namespace dcmstress::sim

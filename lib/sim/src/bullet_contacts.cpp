@@ -5,17 +5,20 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include "bullet_convert.hpp"
+#include "bullet_ground.hpp"
 
 namespace dcmstress::sim {
 
-int accumulate_bullet_contacts(const btCollisionDispatcher& dispatcher, const btCollisionObject& ground,
-                               const std::vector<int>& foot_of_segment, ContactSensor& sensor) {
+int accumulate_bullet_contacts(const btCollisionDispatcher& dispatcher, const std::vector<int>& foot_of_segment,
+                               ContactSensor& sensor) {
   int touching = -1;
   const int num_manifolds = dispatcher.getNumManifolds();
   for (int m = 0; m < num_manifolds; ++m) {
     const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
-    const bool ground_is_b = manifold->getBody1() == &ground;
-    if (!ground_is_b && manifold->getBody0() != &ground) continue;
+    // A part of the static world has a user index of kGroundPart or kObstaclePart, a robot collider -1.
+    const bool ground_is_b = manifold->getBody1()->getUserIndex() > 0;
+    const int part = (ground_is_b ? manifold->getBody1() : manifold->getBody0())->getUserIndex();
+    if (part <= 0) continue;
     const auto* collider = btMultiBodyLinkCollider::upcast(ground_is_b ? manifold->getBody0() : manifold->getBody1());
     if (collider == nullptr) continue;
     const int segment = collider->m_link + 1;
@@ -25,7 +28,7 @@ int accumulate_bullet_contacts(const btCollisionDispatcher& dispatcher, const bt
     for (int c = 0; c < manifold->getNumContacts(); ++c) {
       const btManifoldPoint& pt = manifold->getContactPoint(c);
       if (foot < 0) {
-        if (pt.getDistance() <= 0.0) touching = segment;
+        if (pt.getDistance() <= 0.0 && part == kGroundPart) touching = segment;
         continue;
       }
       const double normal = pt.getAppliedImpulse();

@@ -8,15 +8,15 @@
 #include "contact_sensing.hpp"
 
 class btCollisionDispatcher;
-class btCollisionObject;
 
 namespace dcmstress::sim {
 
-/// Adds the ground's contact impulses on the feet to `sensor` (after
-/// ContactSensor::begin_substep) and returns the segment of a non-foot link
-/// touching the ground, -1 if there is none. `foot_of_segment[s]`: the foot
+/// Adds the contact impulses of every part of the static world on the feet
+/// to `sensor` (after ContactSensor::begin_substep) and returns the segment of
+/// a non-foot link touching a ground part (not an obstacle,
+/// bullet_ground.hpp), -1 if there is none. `foot_of_segment[s]`: the foot
 /// segment s belongs to, -1 for none.
-int accumulate_bullet_contacts(const btCollisionDispatcher& dispatcher, const btCollisionObject& ground,
-                               const std::vector<int>& foot_of_segment, ContactSensor& sensor);
+int accumulate_bullet_contacts(const btCollisionDispatcher& dispatcher, const std::vector<int>& foot_of_segment,
+                               ContactSensor& sensor);
 
 }  // namespace dcmstress::sim

@@ -19,6 +19,7 @@
 #include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
 
 #include "bullet_convert.hpp"
+#include "bullet_ground.hpp"
 
 namespace dcmstress::sim {
 namespace {
@@ -31,9 +32,7 @@ constexpr int kFootGroup = 1 << 12;
 constexpr int kInertGroup = 1 << 13;   // colliders of bodies without collision shapes: they meet nothing
 constexpr double kInertRadius = 1e-3;  // m
 
-constexpr double kShapeMargin = 0.002;        // m; boxes and cylinders keep their outer size
-constexpr double kGroundHalfSize = 100.0;     // m; the ground is a box with its top face at z = 0
-constexpr double kGroundHalfThickness = 0.5;  // m
+constexpr double kShapeMargin = 0.002;  // m; boxes and cylinders keep their outer size
 
 /// btDantzigSolver whose solves never overlap, in any world of the process:
 /// Bullet 3.24's btSolveDantzigLCP keeps its failure flag in the global
@@ -104,13 +103,13 @@ std::unique_ptr<btMultiBody> make_multibody(const RobotDescription& robot, const
 BulletWorld::BulletWorld() = default;
 BulletWorld::~BulletWorld() = default;
 
-std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const SimConfig& config,
+std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const SimConfig& config, const World& world,
                                          const std::vector<int>& foot_of_segment) {
   auto w = std::make_unique<BulletWorld>();
   w->collision_config = std::make_unique<btDefaultCollisionConfiguration>();
   w->dispatcher = std::make_unique<btCollisionDispatcher>(w->collision_config.get());
   w->broadphase = std::make_unique<btDbvtBroadphase>();
-  if (config.solver == ContactSolver::kMlcpDantzig) {
+  if (config.solver == ContactSolver::kMlcpDantzig && !world.compliance) {
     w->mlcp = std::make_unique<SerializedDantzigSolver>();
     w->solver = std::make_unique<btMultiBodyMLCPConstraintSolver>(w->mlcp.get());
   } else {
@@ -126,15 +125,7 @@ std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const Si
   // the other constraints), and finds a constraint's island through the
   // colliders of its link, so every segment gets a collider (an inert one without shapes).
 
-  w->shapes.push_back(std::make_unique<btBoxShape>(btVector3(kGroundHalfSize, kGroundHalfSize, kGroundHalfThickness)));
-  w->ground = std::make_unique<btCollisionObject>();
-  w->ground->setCollisionShape(w->shapes.back().get());
-  w->ground->setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0.0, 0.0, -kGroundHalfThickness)));
-  w->ground->setFriction(config.ground_friction);
-  w->ground->setRestitution(0.0);
-  w->ground->setRollingFriction(0.0);
-  w->ground->setSpinningFriction(0.0);
-  w->world->addCollisionObject(w->ground.get(), kGroundGroup, kLinkGroup | kFootGroup);
+  add_ground_parts(world, config, kGroundGroup, kLinkGroup | kFootGroup, *w->world, w->shapes, w->ground);
 
   w->body = make_multibody(robot, config);
   w->world->addMultiBody(w->body.get());

@@ -1,11 +1,13 @@
 #pragma once
-// One Bullet Featherstone world holding the robot and the ground; built fresh
-// for every episode (a reused world is not deterministic in Bullet 3.24).
+// One Bullet Featherstone world holding the robot and the static world
+// (bullet_ground.hpp); built fresh for every episode (a reused world is not
+// deterministic in Bullet 3.24).
 
 #include <memory>
 #include <vector>
 
 #include "dcmstress/sim/sim_config.hpp"
+#include "dcmstress/sim/world.hpp"
 #include "robot_description.hpp"
 
 class btBroadphaseInterface;
@@ -35,7 +37,7 @@ struct BulletWorld {
   std::unique_ptr<btMLCPSolverInterface> mlcp;  // only for ContactSolver::kMlcpDantzig
   std::unique_ptr<btMultiBodyConstraintSolver> solver;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::unique_ptr<btCollisionObject> ground;
+  std::vector<std::unique_ptr<btCollisionObject>> ground;  // the parts of the static world (bullet_ground.hpp)
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // one per segment
   std::vector<std::unique_ptr<btMultiBodyConstraint>> limits;
@@ -44,8 +46,10 @@ struct BulletWorld {
 
 /// `foot_of_segment[s]` >= 0 marks the segments that are feet (collision
 /// groups: feet meet the ground and, if configured, each other; other links
-/// meet only the ground).
-std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const SimConfig& config,
+/// meet only the ground). A compliant `world` is solved by sequential impulses
+/// whatever config.solver (docs/bullet.md, pitfall 16); `world` must outlive
+/// the result.
+std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const SimConfig& config, const World& world,
                                          const std::vector<int>& foot_of_segment);
 
 }  // namespace dcmstress::sim

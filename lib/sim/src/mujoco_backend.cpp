@@ -9,6 +9,7 @@
 
 #include "contact_sensing.hpp"
 #include "mujoco_model.hpp"
+#include "mujoco_world.hpp"
 #include "physics_backend.hpp"
 
 namespace dcmstress::sim {
@@ -31,8 +32,8 @@ Eigen::Vector3d vec3(const mjtNum* p) { return Eigen::Vector3d(p[0], p[1], p[2])
 
 class MujocoBackend final : public PhysicsBackend {
  public:
-  MujocoBackend(const RobotDescription& robot, const SimConfig& config, const std::vector<int>& foot_of_segment,
-                int num_feet)
+  MujocoBackend(const RobotDescription& robot, const SimConfig& config, const World& world,
+                const std::vector<int>& foot_of_segment, int num_feet)
       : robot_(robot),
         foot_of_segment_(foot_of_segment),
         free_base_(!config.fixed_base),
@@ -40,7 +41,9 @@ class MujocoBackend final : public PhysicsBackend {
         v_offset_(free_base_ ? 6 : 0),
         sensor_(num_feet) {
     silence_mujoco_warnings();
-    model_ = compile_mujoco_model(mujoco_mjcf(robot, config, foot_of_segment));
+    model_ = compile_mujoco_model(mujoco_mjcf(robot, config, world, foot_of_segment));
+    apply_mujoco_world(*model_, world);
+    obstacle_geom_ = mujoco_obstacle_geoms(*model_, world);
     data_.reset(mj_makeData(model_.get()));
     if (!data_) throw std::runtime_error("MuJoCo could not allocate the simulation data");
   }
@@ -179,9 +182,9 @@ class MujocoBackend final : public PhysicsBackend {
     }
   }
 
-  /// The ground's impulses on the feet over the substep of h seconds, from the
-  /// contacts mj_step just solved; returns a non-foot segment touching the
-  /// ground, -1 if none.
+  /// The static world's impulses on the feet over the substep of h seconds,
+  /// from the contacts mj_step just solved; returns a non-foot segment
+  /// touching the ground (not an obstacle), -1 if none.
   int read_contacts(double h) {
     const mjModel* m = model_.get();
     const mjData* d = data_.get();
@@ -189,12 +192,15 @@ class MujocoBackend final : public PhysicsBackend {
     int touching = -1;
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& con = d->contact[c];
-      if (con.geom1 != kGround && con.geom2 != kGround) continue;  // foot on foot
-      const int geom = con.geom1 == kGround ? con.geom2 : con.geom1;
+      // The geoms of body 0 are the static world (mujoco_model.hpp).
+      const bool world_is_1 = m->geom_bodyid[con.geom1] == kWorldBody;
+      if (!world_is_1 && m->geom_bodyid[con.geom2] != kWorldBody) continue;  // foot on foot
+      const int part = world_is_1 ? con.geom1 : con.geom2;
+      const int geom = world_is_1 ? con.geom2 : con.geom1;
       const int segment = m->geom_bodyid[geom] - 1;
       const int foot = foot_of_segment_[segment];
       if (foot < 0) {
-        if (con.dist <= 0.0) touching = segment;
+        if (con.dist <= 0.0 && !obstacle_geom_[part]) touching = segment;
         continue;
       }
       mjtNum f[6];
@@ -209,7 +215,7 @@ class MujocoBackend final : public PhysicsBackend {
     return touching;
   }
 
-  static constexpr int kGround = 0;  // geom 0 (mujoco_model.hpp)
+  static constexpr int kWorldBody = 0;
 
   const RobotDescription& robot_;
   const std::vector<int>& foot_of_segment_;
@@ -218,14 +224,16 @@ class MujocoBackend final : public PhysicsBackend {
   int v_offset_;  // qvel index of the first joint
   ContactSensor sensor_;
   MujocoModelPtr model_;
+  std::vector<bool> obstacle_geom_;  // per geom: an obstacle box
   std::unique_ptr<mjData, DataDeleter> data_;
 };
 
 }  // namespace
 
 std::unique_ptr<PhysicsBackend> make_mujoco_backend(const RobotDescription& robot, const SimConfig& config,
-                                                    const std::vector<int>& foot_of_segment, int num_feet) {
-  return std::make_unique<MujocoBackend>(robot, config, foot_of_segment, num_feet);
+                                                    const World& world, const std::vector<int>& foot_of_segment,
+                                                    int num_feet) {
+  return std::make_unique<MujocoBackend>(robot, config, world, foot_of_segment, num_feet);
 }
 
 }  // namespace dcmstress::sim

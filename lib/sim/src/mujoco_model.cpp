@@ -1,5 +1,6 @@
 #include "mujoco_model.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cstring>
@@ -103,21 +104,50 @@ void write_foot_pairs(Text& xml, const RobotDescription& robot, const SimConfig&
   }
 }
 
+/// The height field's extent (MuJoCo's hfield size: half-lengths, elevation range, base).
+void write_height_field_asset(Text& xml, const HeightField& h) {
+  const auto [low, high] = std::minmax_element(h.heights.begin(), h.heights.end());
+  xml << "<asset>\n<hfield name=\"terrain\" nrow=\"" << h.ny << "\" ncol=\"" << h.nx << "\" size=\""
+      << 0.5 * (h.nx - 1) * h.cell << " " << 0.5 * (h.ny - 1) * h.cell << " "
+      << std::max(*high - *low, kMujocoHeightFieldElevationMin) << " " << kMujocoHeightFieldBase << "\"/>\n</asset>\n";
+}
+
+/// The static world after the plane: boxes, then the height field.
+void write_world_geoms(Text& xml, const World& world, double friction) {
+  for (std::size_t k = 0; k < world.boxes.size(); ++k) {
+    const WorldBox& box = world.boxes[k];
+    xml << "<geom name=\"world_box" << static_cast<int>(k) << "\" type=\"box\" size=\"" << box.half_size << "\" pos=\""
+        << Eigen::Vector3d(box.X_W_box.translation()) << "\" quat=\"" << rotation(box.X_W_box)
+        << "\" contype=\"1\" conaffinity=\"0\" condim=\"3\" friction=\"" << friction << " 0 0\"/>\n";
+  }
+  if (world.height_field) {
+    const HeightField& h = *world.height_field;
+    const double low = *std::min_element(h.heights.begin(), h.heights.end());
+    xml << "<geom name=\"terrain\" type=\"hfield\" hfield=\"terrain\" pos=\""
+        << Eigen::Vector3d(h.p_W_center.x(), h.p_W_center.y(), low)
+        << "\" contype=\"1\" conaffinity=\"0\" condim=\"3\" friction=\"" << friction << " 0 0\"/>\n";
+  }
+}
+
 }  // namespace
 
-std::string mujoco_mjcf(const RobotDescription& robot, const SimConfig& config,
+std::string mujoco_mjcf(const RobotDescription& robot, const SimConfig& config, const World& world,
                         const std::vector<int>& foot_of_segment) {
+  const bool rough = world.height_field.has_value();
   Text xml;
   xml << "<mujoco model=\"dcmstress\">\n"
       << "<compiler angle=\"radian\" inertiafromgeom=\"false\" boundmass=\"0\" boundinertia=\"0\"/>\n"
       << "<option timestep=\"" << config.dt / config.substeps << "\" gravity=\"" << config.gravity_W
       << "\" integrator=\"Euler\" solver=\"Newton\" cone=\"elliptic\" impratio=\"" << kMujocoImpRatio << "\"/>\n"
-      << "<size nconmax=\"" << kMujocoMaxContacts << "\" njmax=\"" << kMujocoMaxConstraintRows << "\"/>\n"
-      << "<default><geom solref=\"" << kMujocoContactTimeConstant << " 1\"/></default>\n"
-      << "<worldbody>\n"
-      << "<geom name=\"ground\" type=\"plane\" size=\"0 0 1\" contype=\"1\" conaffinity=\"0\" condim=\"3\" "
-         "friction=\""
-      << config.ground_friction << " 0 0\"/>\n";
+      << "<size nconmax=\"" << (rough ? kMujocoMaxContactsHeightField : kMujocoMaxContacts) << "\" njmax=\""
+      << (rough ? kMujocoMaxRowsHeightField : kMujocoMaxConstraintRows) << "\"/>\n"
+      << "<default><geom solref=\"" << kMujocoContactTimeConstant << " 1\"/></default>\n";
+  if (rough) write_height_field_asset(xml, *world.height_field);
+  xml << "<worldbody>\n"
+      << "<geom name=\"ground\" type=\"plane\" size=\"0 0 1\" ";
+  if (world.base_height != 0.0) xml << "pos=\"0 0 " << world.base_height << "\" ";
+  xml << "contype=\"1\" conaffinity=\"0\" condim=\"3\" friction=\"" << config.ground_friction << " 0 0\"/>\n";
+  write_world_geoms(xml, world, config.ground_friction);
   write_body(xml, robot, config, foot_of_segment, 0);
   xml << "</worldbody>\n";
   if (config.foot_foot_collision) {

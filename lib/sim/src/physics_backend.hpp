@@ -13,6 +13,7 @@
 
 #include "dcmstress/sim/robot_state.hpp"
 #include "dcmstress/sim/sim_config.hpp"
+#include "dcmstress/sim/world.hpp"
 #include "robot_description.hpp"
 
 namespace dcmstress::sim {
@@ -36,7 +37,7 @@ class PhysicsBackend {
 
   /// Advances h seconds under joint torques tau [Nm] (already clamped) and
   /// `forces`; returns the segment of a non-foot link touching the ground in
-  /// this substep, -1 if there is none.
+  /// this substep (an obstacle box does not count), -1 if there is none.
   virtual int substep(double h, const Eigen::VectorXd& tau, std::span<const SegmentForce> forces) = 0;
 
   /// Foot contacts averaged over the step of dt seconds just ended, torques
@@ -58,10 +59,13 @@ class PhysicsBackend {
   virtual int solver_fallbacks() const = 0;
 };
 
-/// `foot_of_segment[s]`: the foot segment s belongs to, -1 for none.
+/// `foot_of_segment[s]`: the foot segment s belongs to, -1 for none. The
+/// backend keeps references to its arguments (the Simulator owns them).
 std::unique_ptr<PhysicsBackend> make_bullet_backend(const RobotDescription& robot, const SimConfig& config,
-                                                    const std::vector<int>& foot_of_segment, int num_feet);
+                                                    const World& world, const std::vector<int>& foot_of_segment,
+                                                    int num_feet);
 std::unique_ptr<PhysicsBackend> make_mujoco_backend(const RobotDescription& robot, const SimConfig& config,
-                                                    const std::vector<int>& foot_of_segment, int num_feet);
+                                                    const World& world, const std::vector<int>& foot_of_segment,
+                                                    int num_feet);
 
 }  // namespace dcmstress::sim

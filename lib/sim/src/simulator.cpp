@@ -71,25 +71,42 @@ std::vector<int> foot_of_segment(const RobotDescription& robot, const std::vecto
   return foot;
 }
 
+World validated(World w) {
+  validate(w);
+  return w;
+}
+
+/// The URDF's robot with the body error applied.
+RobotDescription simulated_robot(const urdf::ModelInterface& urdf, const BodyError& error) {
+  validate(error);
+  RobotDescription robot = describe_robot(urdf);
+  if (error.payload_mass > 0.0 && robot.links.find(error.payload_link) == robot.links.end()) {
+    throw InputError("BodyError.payload_link: '" + error.payload_link + "' is not a link of the URDF");
+  }
+  return robot;
+}
+
 }  // namespace
 
 struct Simulator::Impl {
-  Impl(const urdf::ModelInterface& urdf, SimConfig c)
+  Impl(const urdf::ModelInterface& urdf, SimConfig c, World w, const BodyError& error)
       : config(validated(std::move(c))),
-        robot(describe_robot(urdf)),
+        world(validated(std::move(w))),
+        robot(simulated_robot(urdf, error)),
         feet(make_feet(robot, config)),
         foot_index(foot_of_segment(robot, feet)),
-        backend(make_backend(robot, config, foot_index, static_cast<int>(feet.size()))) {
+        backend(make_backend(robot, config, world, foot_index, static_cast<int>(feet.size()))) {
     const int n = static_cast<int>(robot.joint_names.size());
     effort.resize(n);
     for (int i = 0; i < n; ++i) effort[i] = robot.segments[i + 1].effort;
   }
 
   static std::unique_ptr<PhysicsBackend> make_backend(const RobotDescription& robot, const SimConfig& config,
-                                                      const std::vector<int>& foot_index, int num_feet) {
+                                                      const World& world, const std::vector<int>& foot_index,
+                                                      int num_feet) {
     switch (config.engine) {
-      case EngineKind::kBullet: return make_bullet_backend(robot, config, foot_index, num_feet);
-      case EngineKind::kMujoco: return make_mujoco_backend(robot, config, foot_index, num_feet);
+      case EngineKind::kBullet: return make_bullet_backend(robot, config, world, foot_index, num_feet);
+      case EngineKind::kMujoco: return make_mujoco_backend(robot, config, world, foot_index, num_feet);
       case EngineKind::kLip: break;
     }
     throw InputError("SimConfig.engine: '" + std::string(engine_name(config.engine)) +
@@ -171,6 +188,7 @@ struct Simulator::Impl {
   }
 
   SimConfig config;
+  World world;
   RobotDescription robot;
   std::vector<Foot> feet;
   std::vector<int> foot_index;  // per segment: its foot, -1 if it is none
@@ -184,8 +202,8 @@ struct Simulator::Impl {
   std::vector<FootContact> contacts;
 };
 
-Simulator::Simulator(const urdf::ModelInterface& urdf, SimConfig config)
-    : impl_(std::make_unique<Impl>(urdf, std::move(config))) {
+Simulator::Simulator(const urdf::ModelInterface& urdf, SimConfig config, World world, BodyError error)
+    : impl_(std::make_unique<Impl>(urdf, std::move(config), std::move(world), error)) {
   const int n = num_joints();
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(7 + n);
   q0[6] = 1.0;
@@ -199,6 +217,7 @@ Simulator& Simulator::operator=(Simulator&&) noexcept = default;
 const std::vector<std::string>& Simulator::joint_names() const { return impl_->robot.joint_names; }
 int Simulator::num_joints() const { return static_cast<int>(impl_->robot.joint_names.size()); }
 const SimConfig& Simulator::config() const { return impl_->config; }
+const World& Simulator::world() const { return impl_->world; }
 double Simulator::total_mass() const { return impl_->robot.total_mass; }
 
 void Simulator::reset(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0) {

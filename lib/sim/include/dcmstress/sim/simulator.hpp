@@ -17,6 +17,7 @@
 #include "dcmstress/sim/perturbation.hpp"
 #include "dcmstress/sim/robot_state.hpp"
 #include "dcmstress/sim/sim_config.hpp"
+#include "dcmstress/sim/world.hpp"
 
 namespace urdf {
 class ModelInterface;
@@ -24,17 +25,19 @@ class ModelInterface;
 
 namespace dcmstress::sim {
 
-/// One robot on a flat ground (z = 0). Every reset() builds a fresh engine
-/// world, so a reset equals a fresh start and equal inputs give bit-identical
-/// trajectories.
+/// One robot in a static world (by default a flat rigid ground at z = 0).
+/// Every reset() builds a fresh engine world, so a reset equals a fresh start
+/// and equal inputs give bit-identical trajectories.
 class Simulator {
  public:
-  /// Converts the URDF (fixed joints lumped, inertias diagonalised) and builds
-  /// a world with the robot at q = zero joints, base at the world origin.
+  /// Converts the URDF (fixed joints lumped, inertias diagonalised), changes
+  /// its masses by `error` and builds `world` with the robot at q = zero
+  /// joints, base at the world origin.
   /// @throws dcmstress::InputError if the URDF or the config cannot be
   ///         represented (joint types, missing masses or effort limits, mesh
-  ///         collisions, unknown or malformed foot links, bad step settings).
-  Simulator(const urdf::ModelInterface& urdf, SimConfig config);
+  ///         collisions, unknown or malformed foot links, bad step settings),
+  ///         or a field of `world` or `error` is out of range (world.hpp).
+  Simulator(const urdf::ModelInterface& urdf, SimConfig config, World world = {}, BodyError error = {});
   ~Simulator();
   Simulator(Simulator&&) noexcept;
   Simulator& operator=(Simulator&&) noexcept;
@@ -44,6 +47,8 @@ class Simulator {
   const std::vector<std::string>& joint_names() const;
   int num_joints() const;
   const SimConfig& config() const;
+  const World& world() const;
+  /// The simulated robot's mass, BodyError included.
   double total_mass() const;  // kg
 
   /// A fresh world with the state q0 (7 + n), v0 (6 + n); time, torques,
