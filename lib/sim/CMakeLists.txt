@@ -8,6 +8,7 @@ find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 
 add_library(dcmstress_sim
+  src/body_error.cpp
   src/bullet_backend.cpp
   src/bullet_contacts.cpp
   src/bullet_ground.cpp

@@ -41,3 +41,5 @@ dcmstress_test(test_sim_world SOURCES test_world.cpp LIBS dcmstress::sim LABELS 
 dcmstress_test(test_sim_world_validation SOURCES test_world_validation.cpp LIBS dcmstress::sim LABELS unit)
 dcmstress_test(test_sim_toro_world SOURCES test_toro_world.cpp
   LIBS dcmstress::sim dcmstress::model dcmstress::test_toro LABELS sim)
+dcmstress_test(test_sim_body_error SOURCES test_body_error.cpp LIBS dcmstress::sim LABELS unit)
+target_include_directories(test_sim_body_error PRIVATE ${SIM_PRIVATE})

@@ -1,6 +1,7 @@
 // TORO standing in a non-default world on each whole-body engine, under robots/toro's [sim]
 // settings and the joint-space standing controller: on a raised ground, and on a compliant
-// ground whose summed normal force is the weight and under which each sole sinks f_z / K.
+// ground whose summed normal force is the weight and under which each sole sinks f_z / K, and
+// with a body error the controller does not know.
 
 #include <catch2/catch.hpp>
 
@@ -87,8 +88,24 @@ TEST_CASE("TORO on a compliant ground: the weight is carried and each sole sinks
   for (int f = 0; f < 2; ++f) {
     const double sink = -p_W_soles[f].z();
     const double expected = f_W[f].z() / world.compliance->stiffness;
-    std::printf("%s sole %d: f_z %.2f N, sink %.4f mm, f_z / K %.4f mm\n", std::string(sim::engine_name(engine)).c_str(),
-                f, f_W[f].z(), 1e3 * sink, 1e3 * expected);
+    std::printf("%s sole %d: f_z %.2f N, sink %.4f mm, f_z / K %.4f mm\n",
+                std::string(sim::engine_name(engine)).c_str(), f, f_W[f].z(), 1e3 * sink, 1e3 * expected);
     CHECK(sink == Approx(expected).epsilon(0.03));
   }
+}
+
+TEST_CASE("TORO with a payload and heavier links: the feet carry (s M + m_p) g", "[sim][toro][world]") {
+  const sim::EngineKind engine = GENERATE(from_range(kWholeBodyEngines));
+  CAPTURE(engine);
+  const model::Model model = load_toro_model();
+  sim::BodyError error;
+  error.mass_scale = 1.1;
+  error.payload_mass = 15.0;  // kg, on the back of the torso; the controller does not know it
+  error.payload_link = toro_config().torso_link;
+  error.p_link_payload = Eigen::Vector3d(-0.1, 0.0, 0.2);
+  sim::Simulator simulator(*load_urdf(toro_urdf()), toro_on(engine), sim::World{}, error);
+  CHECK(simulator.total_mass() == Approx(1.1 * model.total_mass() + 15.0).epsilon(1e-12));
+  const std::vector<Eigen::Vector3d> f_W = stand(model, simulator, 0.0, 1.0);
+  CHECK_FALSE(simulator.fall());
+  CHECK((f_W[0] + f_W[1]).z() == Approx((1.1 * model.total_mass() + 15.0) * 9.81).epsilon(0.005));
 }

@@ -102,7 +102,7 @@ TEST_CASE("a box under the sole raises its contact to the box's top", "[sim][wor
 TEST_CASE("on a 10 degree slope the block slides at friction 0.1 and holds at 0.9", "[sim][world]") {
   const EngineKind engine = GENERATE(from_range(kWholeBodyEngines));
   CAPTURE(engine);
-  const double slope = 10.0 * std::numbers::pi / 180.0;  // tan = 0.176
+  const double slope = 10.0 * std::numbers::pi / 180.0;                                     // tan = 0.176
   const Eigen::Quaterniond q_W_slope(Eigen::AngleAxisd(-slope, Eigen::Vector3d::UnitY()));  // rising along +x
   World world;
   WorldBox ramp = box(Eigen::Vector3d::Zero(), Eigen::Vector3d(1.0, 0.5, 0.05));
@@ -114,7 +114,7 @@ TEST_CASE("on a 10 degree slope the block slides at friction 0.1 and holds at 0.
     Simulator sim(*load_urdf(kBlock), block_config(engine, friction), world);
     const RobotState s0 = settle(sim, p_W_start, 0.1, q_W_slope);
     while (sim.time() < 0.6 - 1e-9) sim.step();
-    in_contact = sim.sense().feet[0].in_contact;  // MuJoCo's sliding box chatters: checked at rest only
+    in_contact = sim.sense().feet[0].in_contact;               // MuJoCo's sliding box chatters: checked at rest only
     return (sim.sense().q.head<3>() - s0.q.head<3>()).norm();  // over 0.5 s
   };
   CHECK(travel(0.9) < 2e-4);
@@ -158,8 +158,8 @@ TEST_CASE("a tilted planar height field carries the block on its plane, x along 
   const Eigen::Quaterniond q_W_plane = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n_W);
   const Eigen::Vector2d xy(0.15, 0.0);
   const double z_surface = plane(xy.x() - 0.1, xy.y() + 0.05);
-  const RobotState s = settle(sim, Eigen::Vector3d(xy.x(), xy.y(), z_surface) + (kHalfHeight + 0.002) * n_W, 0.5,
-                              q_W_plane);
+  const RobotState s =
+      settle(sim, Eigen::Vector3d(xy.x(), xy.y(), z_surface) + (kHalfHeight + 0.002) * n_W, 0.5, q_W_plane);
   REQUIRE(s.feet[0].in_contact);
   // The sole's centre lies on the plane.
   const Eigen::Isometry3d X_W_foot = sim.link_pose("l_foot");

@@ -51,8 +51,8 @@ void add_ground_parts(const World& world, const SimConfig& config, int group, in
     auto shape = std::make_unique<btBoxShape>(to_bt(box.half_size));
     shape->setMargin(std::min(kBoxMargin, 0.5 * box.half_size.minCoeff()));
     shapes.push_back(std::move(shape));
-    add_part(shapes.back().get(), to_bt(box.X_W_box), box.obstacle ? kObstaclePart : kGroundPart, world, config,
-             group, mask, dynamics, parts);
+    add_part(shapes.back().get(), to_bt(box.X_W_box), box.obstacle ? kObstaclePart : kGroundPart, world, config, group,
+             mask, dynamics, parts);
   }
 
   if (world.height_field) {

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <string>
 
-#include <Eigen/Eigenvalues>
 #include <urdf_model/model.h>
 
 #include "dcmstress/input_error.hpp"
+#include "principal_axes.hpp"
 
 namespace dcmstress::sim {
 namespace {
@@ -173,14 +173,9 @@ class Builder {
       const Eigen::Matrix3d I_com =
           sum.inertia_origin -
           sum.mass * (p_S_com.squaredNorm() * Eigen::Matrix3d::Identity() - p_S_com * p_S_com.transpose());
-      Eigen::Matrix3d R_S_com = Eigen::Matrix3d::Identity();
-      Eigen::Vector3d principal = I_com.diagonal();
-      if (I_com(0, 1) != 0.0 || I_com(0, 2) != 0.0 || I_com(1, 2) != 0.0) {
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I_com);
-        R_S_com = eig.eigenvectors();
-        if (R_S_com.determinant() < 0.0) R_S_com.col(2) = -R_S_com.col(2);
-        principal = eig.eigenvalues();
-      }
+      Eigen::Matrix3d R_S_com;
+      Eigen::Vector3d principal;
+      principal_axes(I_com, R_S_com, principal);
       if (!(principal.minCoeff() > 0.0)) {
         fail("link '" + s.link + "' <inertia>", "the inertia of its rigid body must be positive definite");
       }

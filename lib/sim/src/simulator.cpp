@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "body_error.hpp"
 #include "dcmstress/input_error.hpp"
 #include "fall_detection.hpp"
 #include "physics_backend.hpp"
@@ -83,7 +84,7 @@ RobotDescription simulated_robot(const urdf::ModelInterface& urdf, const BodyErr
   if (error.payload_mass > 0.0 && robot.links.find(error.payload_link) == robot.links.end()) {
     throw InputError("BodyError.payload_link: '" + error.payload_link + "' is not a link of the URDF");
   }
-  return robot;
+  return apply_body_error(std::move(robot), error);
 }
 
 }  // namespace

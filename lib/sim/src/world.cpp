@@ -20,8 +20,8 @@ void require_in(double x, double lower, double upper, bool open_lower, const std
                 const std::string& unit) {
   const bool ok = std::isfinite(x) && (open_lower ? x > lower : x >= lower) && x <= upper;
   if (ok) return;
-  throw InputError(field + ": " + number(x) + " is out of range (allowed: " + (open_lower ? "(" : "[") +
-                   number(lower) + ", " + number(upper) + "]" + (unit.empty() ? "" : " " + unit) + ")");
+  throw InputError(field + ": " + number(x) + " is out of range (allowed: " + (open_lower ? "(" : "[") + number(lower) +
+                   ", " + number(upper) + "]" + (unit.empty() ? "" : " " + unit) + ")");
 }
 
 void validate_box(const WorldBox& box, std::size_t k) {
@@ -54,9 +54,7 @@ void validate_height_field(const HeightField& h) {
 
 }  // namespace
 
-bool World::is_default() const {
-  return base_height == 0.0 && boxes.empty() && !height_field && !compliance;
-}
+bool World::is_default() const { return base_height == 0.0 && boxes.empty() && !height_field && !compliance; }
 
 bool BodyError::is_default() const { return mass_scale == 1.0 && payload_mass == 0.0; }
 

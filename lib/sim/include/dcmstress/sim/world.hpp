@@ -24,7 +24,7 @@ struct Compliance {
 /// A static box on the ground or in the air: a step, a platform, an obstacle.
 struct WorldBox {
   Eigen::Isometry3d X_W_box = Eigen::Isometry3d::Identity();  ///< m, its centre and axes
-  Eigen::Vector3d half_size = Eigen::Vector3d::Zero();         ///< m, along its axes
+  Eigen::Vector3d half_size = Eigen::Vector3d::Zero();        ///< m, along its axes
   bool obstacle = false;  ///< a non-foot link touching it is no fall (a shin tripping on it)
 };
 
