@@ -1,7 +1,7 @@
 // TORO standing in a non-default world on each whole-body engine, under robots/toro's [sim]
-// settings and the joint-space standing controller: on a raised ground, and on a compliant
-// ground whose summed normal force is the weight and under which each sole sinks f_z / K, and
-// with a body error the controller does not know.
+// settings and the joint-space standing controller: on a raised ground, with a box under one
+// sole, on a compliant ground whose summed normal force is the weight and under which each sole
+// sinks f_z / K, and with a body error the controller does not know.
 
 #include <catch2/catch.hpp>
 
@@ -71,6 +71,29 @@ TEST_CASE("TORO stands on a ground raised by 10 cm", "[sim][toro][world]") {
   const double weight = simulator.total_mass() * 9.81;
   CHECK((f_W[0] + f_W[1]).z() == Approx(weight).epsilon(0.005));
   for (const Eigen::Vector3d& p_W_sole : soles(simulator)) CHECK(p_W_sole.z() == Approx(0.1).margin(1e-3));
+}
+
+TEST_CASE("TORO with a 1 cm box under its left sole: that foot's contact is 1 cm up", "[sim][toro][world]") {
+  const sim::EngineKind engine = GENERATE(from_range(kWholeBodyEngines));
+  CAPTURE(engine);
+  const model::Model model = load_toro_model();
+  sim::Simulator flat(*load_urdf(toro_urdf()), toro_on(engine));
+  flat.reset(test::toro_nominal_stance(model), Eigen::VectorXd::Zero(model.nv()));
+  const Eigen::Vector3d p_W_left = soles(flat)[0];
+  sim::World world;
+  sim::WorldBox box;
+  box.X_W_box.translation() = Eigen::Vector3d(p_W_left.x(), p_W_left.y(), 0.005);
+  box.half_size = Eigen::Vector3d(0.15, 0.08, 0.005);  // under the left sole only
+  world.boxes.push_back(box);
+  sim::Simulator simulator(*load_urdf(toro_urdf()), toro_on(engine), world);
+  stand(model, simulator, 0.01, 1.0);
+  CHECK_FALSE(simulator.fall());
+  const sim::RobotState s = simulator.sense();
+  REQUIRE(s.feet[0].in_contact);
+  REQUIRE(s.feet[1].in_contact);
+  CHECK(s.feet[0].p_W_cop.z() == Approx(0.01).margin(1e-3));
+  CHECK(std::abs(s.feet[1].p_W_cop.z()) < 1e-3);
+  CHECK((s.feet[0].f_W + s.feet[1].f_W).z() == Approx(simulator.total_mass() * 9.81).epsilon(0.01));
 }
 
 TEST_CASE("TORO on a compliant ground: the weight is carried and each sole sinks f_z / K", "[sim][toro][world]") {

@@ -189,3 +189,17 @@ TEST_CASE("a random height field is the same surface on both engines", "[sim][wo
   CHECK((p_W_rest[0] - p_W_rest[1]).norm() < 1e-3);
   CHECK((z_W_rest[0] - z_W_rest[1]).norm() < 1e-2);
 }
+
+TEST_CASE("a flat height field (no height range) carries the block at its height", "[sim][world]") {
+  const EngineKind engine = GENERATE(from_range(kWholeBodyEngines));
+  CAPTURE(engine);
+  World world;
+  world.height_field = height_field([](double, double) { return 0.02; });
+  Simulator sim(*load_urdf(kBlock), block_config(engine), world);
+  // Off the grid: Bullet's box whose corners sit on vertices chatters (docs/bullet.md, pitfall 18).
+  const RobotState s = settle(sim, Eigen::Vector3d(0.013, 0.021, 0.02 + kHalfHeight + 0.002), 0.5);
+  REQUIRE(s.feet[0].in_contact);
+  CHECK(s.feet[0].num_points >= 4);  // Bullet's manifold keeps 4; MuJoCo has one per prism touched (29)
+  CHECK(s.q[2] == Approx(0.02 + kHalfHeight).margin(5e-4));
+  CHECK(s.feet[0].f_W.z() == Approx(sim.total_mass() * 9.81).epsilon(0.005));
+}

@@ -14,6 +14,7 @@ namespace {
 constexpr double kGroundHalfSize = 100.0;     // m; the flat ground is a box with its top face at base_height
 constexpr double kGroundHalfThickness = 0.5;  // m
 constexpr double kBoxMargin = 0.002;          // m, at most; boxes keep their outer size
+constexpr double kMinHeightRange = 1e-6;      // m, of a height field's bounding box
 
 /// One static part with the ground's contact properties.
 void add_part(btCollisionShape* shape, const btTransform& X_W_part, int kind, const World& world,
@@ -57,16 +58,18 @@ void add_ground_parts(const World& world, const SimConfig& config, int group, in
 
   if (world.height_field) {
     const HeightField& h = *world.height_field;
-    const auto [low, high] = std::minmax_element(h.heights.begin(), h.heights.end());
+    const auto [lowest, highest] = std::minmax_element(h.heights.begin(), h.heights.end());
+    const double low = *lowest;
+    const double high = std::max(*highest, low + kMinHeightRange);  // a flat field collides with nothing
     // Cell (i, j) is split along (i, j)-(i + 1, j + 1), MuJoCo's diagonal (docs/bullet.md, "The world").
-    auto shape = std::make_unique<btHeightfieldTerrainShape>(h.nx, h.ny, h.heights.data(), *low, *high, /*upAxis=*/2,
+    auto shape = std::make_unique<btHeightfieldTerrainShape>(h.nx, h.ny, h.heights.data(), low, high, /*upAxis=*/2,
                                                              /*flipQuadEdges=*/true);
     shape->setLocalScaling(btVector3(h.cell, h.cell, 1.0));
     shapes.push_back(std::move(shape));
     // Bullet centres the shape on its bounding box.
     add_part(shapes.back().get(),
              btTransform(btQuaternion::getIdentity(),
-                         btVector3(h.p_W_center.x(), h.p_W_center.y(), 0.5 * (*low + *high))),
+                         btVector3(h.p_W_center.x(), h.p_W_center.y(), 0.5 * (low + high))),
              kGroundPart, world, config, group, mask, dynamics, parts);
   }
 }
