@@ -17,6 +17,7 @@ packages=(
   libopenmpi-dev openmpi-bin        # MPI executor of campaigns
   clang-format           # clang-format 14: scripts/format.sh, scripts/check-format.sh
   libmujoco-dev          # MuJoCo 2.2, the second physics engine (engine = "mujoco")
+  libassimp-dev          # assimp 5.2, mesh files (STL, OBJ, DAE) of URDF <mesh> collisions (lib/mesh)
 )
 # --fuzz: also clang 14 and its libFuzzer and sanitizer runtimes (docs/reliability.md, "Fuzzing").
 if [ "${1:-}" = "--fuzz" ]; then

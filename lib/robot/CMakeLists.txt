@@ -1,9 +1,10 @@
 # lib/robot: a robot folder (robots/<name>/: a URDF and robot.toml) loaded and
 # checked: the parsed settings, the controller's model with the sole frames,
 # the nominal stance, and the simulator's and controller's settings. May use
-# lib/io, lib/model, lib/control and lib/sim's configuration (its headers; it
-# runs no simulation).
+# lib/io, lib/model, lib/control, lib/mesh (mesh files) and lib/sim's
+# configuration (its headers; it runs no simulation).
 add_library(dcmstress_robot STATIC
+  src/collision_meshes.cpp
   src/foot_geometry.cpp
   src/robot_assets.cpp
   src/robot_config.cpp
@@ -16,4 +17,4 @@ target_include_directories(dcmstress_robot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
                            $<TARGET_PROPERTY:dcmstress_sim,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(dcmstress_robot
   PUBLIC dcmstress::common dcmstress::dcm dcmstress::model dcmstress::control Eigen3::Eigen
-  PRIVATE dcmstress::io PkgConfig::URDFDOM)
+  PRIVATE dcmstress::io dcmstress::mesh PkgConfig::URDFDOM)

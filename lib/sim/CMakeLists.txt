@@ -1,5 +1,5 @@
 # lib/sim: the robot in a whole-body physics engine, Bullet's Featherstone
-# engine or MuJoCo. May use lib/common, Eigen and urdfdom; Bullet and MuJoCo
+# engine or MuJoCo. May use lib/common, lib/mesh (geometry, no files), Eigen and urdfdom; Bullet and MuJoCo
 # stay private: the public headers expose Eigen types only.
 # MuJoCo 2.2 from Debian's libmujoco-dev (scripts/install-deps.sh). Its CMake
 # package lists /usr/include/libqhull_r/, which the package does not install,
@@ -16,6 +16,7 @@ add_library(dcmstress_sim
   src/fall.cpp
   src/fall_detection.cpp
   src/lip_world.cpp
+  src/mesh_collider.cpp
   src/mujoco_backend.cpp
   src/mujoco_model.cpp
   src/perturbation.cpp
@@ -31,5 +32,5 @@ target_include_directories(dcmstress_sim
 # of theirs) and it brings -DBT_USE_DOUBLE_PRECISION.
 target_link_libraries(dcmstress_sim
   PUBLIC dcmstress::common Eigen3::Eigen PkgConfig::URDFDOM
-  PRIVATE PkgConfig::BULLET ${MUJOCO_LIBRARY})
+  PRIVATE dcmstress::mesh PkgConfig::BULLET ${MUJOCO_LIBRARY})
 target_include_directories(dcmstress_sim SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})

@@ -32,3 +32,9 @@ foreach(gait long longer backward fast lateral turning)
 endforeach()
 add_test(NAME test_sim_mujoco_push COMMAND test_sim_mujoco_episodes "[push]" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_sim_mujoco_push PROPERTIES LABELS sim)
+
+# TORO with mesh feet written by the test against its box feet (lib/robot reads the meshes).
+dcmstress_test(test_sim_mesh_feet SOURCES test_mesh_feet.cpp
+  LIBS dcmstress::sim dcmstress::model dcmstress::test_toro LABELS sim)
+dcmstress_test(test_sim_mesh_collider SOURCES test_mesh_collider.cpp LIBS dcmstress::sim LABELS unit)
+target_include_directories(test_sim_mesh_collider PRIVATE ${SIM_PRIVATE})

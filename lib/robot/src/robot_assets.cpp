@@ -4,6 +4,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include "collision_meshes.hpp"
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/robot/robot_model.hpp"
 #include "foot_geometry.hpp"
@@ -23,6 +24,7 @@ RobotAssets load_robot_assets(const std::filesystem::path& robot_folder) {
   Eigen::VectorXd q_nominal = robot_nominal_stance(model, config);
   std::shared_ptr<const urdf::ModelInterface> urdf = urdf::parseURDF(read_urdf(config));
   if (!urdf) throw InputError(config.urdf.string() + ": the simulator could not parse this URDF");
+  load_collision_meshes(*urdf, config);
   check_foot_geometry(*urdf, config);
   return RobotAssets{std::move(config), std::move(urdf), std::move(model), std::move(q_nominal)};
 }

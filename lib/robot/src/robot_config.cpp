@@ -66,12 +66,49 @@ void read_sim_numerics(StrictTomlTable& table, sim::SimConfig& config) {
   }
 }
 
+/// [paths]: free keys (package names), each a folder relative to the robot folder.
+void read_paths(StrictTomlTable& root, const toml::table& document, const std::filesystem::path& folder,
+                MeshConfig& meshes) {
+  if (!root.has("paths")) return;
+  std::vector<std::string> names;
+  if (const toml::table* table = document.get_as<toml::table>("paths")) {
+    for (const auto& [key, value] : *table) names.emplace_back(key.str());
+  }
+  const std::vector<std::string_view> keys(names.begin(), names.end());
+  StrictTomlTable paths = root.table("paths", StrictTomlTable::Keys(keys));
+  for (const std::string& name : names) {
+    const std::filesystem::path package = folder / paths.string(name);
+    std::error_code ec;
+    if (!std::filesystem::is_directory(package, ec)) {
+      paths.error(name, "no such folder " + package.string() + " (a package folder, relative to the robot folder)");
+    }
+    meshes.packages.emplace(name, package);
+  }
+}
+
+/// [meshes] boxes: a list of links, or "non-feet".
+void read_mesh_boxes(StrictTomlTable& root, MeshConfig& meshes) {
+  if (!root.has("meshes")) return;
+  StrictTomlTable table = root.table("meshes", {"boxes"});
+  meshes.boxes_where = table.where("boxes");
+  if (table.type("boxes") == toml::node_type::string) {
+    const std::string value = table.string("boxes");
+    if (value != "non-feet") {
+      table.error("boxes", "'" + value + "' is not allowed (allowed: \"non-feet\", or a list of link names)");
+    }
+    meshes.box_non_feet = true;
+  } else {
+    meshes.box_links = table.strings("boxes", 1);
+  }
+}
+
 }  // namespace
 
 RobotConfig parse_robot_config(const std::string& toml_text, const std::filesystem::path& file,
                                const std::filesystem::path& folder) {
   const toml::table document = parse_toml(toml_text, file);
-  StrictTomlTable root(document, file, "", {"name", "urdf", "feet", "stance", "step_limits", "controller", "sim"});
+  StrictTomlTable root(document, file, "",
+                       {"name", "urdf", "feet", "stance", "step_limits", "controller", "sim", "paths", "meshes"});
 
   RobotConfig config;
   config.folder = folder;
@@ -83,6 +120,9 @@ RobotConfig parse_robot_config(const std::string& toml_text, const std::filesyst
     throw InputError(root.where("urdf") + ": no such file " + config.urdf.string() +
                      " (the URDF is named relative to the robot folder)");
   }
+
+  read_paths(root, document, folder, config.meshes);
+  read_mesh_boxes(root, config.meshes);
 
   StrictTomlTable feet = root.table("feet", {"virtual_foot", "left", "right"});
   config.feet.virtual_foot = feet.vector<2>("virtual_foot", 0.0, 1.0, "m", true);

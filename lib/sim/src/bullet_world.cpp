@@ -8,6 +8,7 @@
 #include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -58,6 +59,13 @@ btCollisionShape* make_primitive(const CollisionPrimitive& p, std::vector<std::u
       shape = std::make_unique<btCylinderShapeZ>(btVector3(p.size.x(), p.size.x(), 0.5 * p.size.y()));
       break;
     case CollisionPrimitive::Kind::kSphere: shape = std::make_unique<btSphereShape>(p.size.x()); break;
+    case CollisionPrimitive::Kind::kHull: {
+      auto hull = std::make_unique<btConvexHullShape>(p.vertices.front().data(), static_cast<int>(p.vertices.size()),
+                                                      static_cast<int>(sizeof(Eigen::Vector3d)));
+      hull->initializePolyhedralFeatures();
+      shape = std::move(hull);
+      break;
+    }
   }
   if (p.kind != CollisionPrimitive::Kind::kSphere) shape->setMargin(kShapeMargin);
   shapes.push_back(std::move(shape));
@@ -126,7 +134,9 @@ std::unique_ptr<BulletWorld> build_world(const RobotDescription& robot, const Si
   // the other constraints), and finds a constraint's island through the
   // colliders of its link, so every segment gets a collider (an inert one without shapes).
 
-  w->shapes.push_back(std::make_unique<btBoxShape>(btVector3(kGroundHalfSize, kGroundHalfSize, kGroundHalfThickness)));
+  auto ground_box = std::make_unique<btBoxShape>(btVector3(kGroundHalfSize, kGroundHalfSize, kGroundHalfThickness));
+  ground_box->initializePolyhedralFeatures();  // mesh hulls meet it by polyhedral clipping
+  w->shapes.push_back(std::move(ground_box));
   w->ground = std::make_unique<btCollisionObject>();
   w->ground->setCollisionShape(w->shapes.back().get());
   w->ground->setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0.0, 0.0, -kGroundHalfThickness)));

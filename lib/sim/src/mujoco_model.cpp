@@ -52,6 +52,10 @@ void write_geom(Text& xml, const CollisionPrimitive& p, int segment, int index, 
       xml << "type=\"cylinder\" size=\"" << p.size.x() << " " << 0.5 * p.size.y();
       break;
     case CollisionPrimitive::Kind::kSphere: xml << "type=\"sphere\" size=\"" << p.size.x(); break;
+    case CollisionPrimitive::Kind::kHull:
+      xml << "type=\"mesh\" margin=\"" << kMujocoMeshMargin << "\" gap=\"" << kMujocoMeshMargin << "\" mesh=\"s"
+          << segment << "_m" << index;
+      break;
   }
   xml << "\" pos=\"" << Eigen::Vector3d(p.X_owner_shape.translation()) << "\" quat=\"" << rotation(p.X_owner_shape)
       << "\" contype=\"0\" conaffinity=\"1\" condim=\"3\" priority=\"1\" friction=\"" << friction << " 0 0\"/>\n";
@@ -85,6 +89,24 @@ void write_body(Text& xml, const RobotDescription& robot, const SimConfig& confi
   xml << "</body>\n";
 }
 
+/// A mesh asset per hull, named after its geom: our hull's vertices, of which
+/// MuJoCo takes the convex hull again (the same one). Nothing without hulls.
+void write_mesh_assets(Text& xml, const RobotDescription& robot) {
+  bool open = false;
+  for (std::size_t s = 0; s < robot.segments.size(); ++s) {
+    const std::vector<CollisionPrimitive>& shapes = robot.segments[s].shapes;
+    for (std::size_t k = 0; k < shapes.size(); ++k) {
+      if (shapes[k].kind != CollisionPrimitive::Kind::kHull) continue;
+      if (!open) xml << "<asset>\n";
+      open = true;
+      xml << "<mesh name=\"s" << static_cast<int>(s) << "_m" << static_cast<int>(k) << "\" vertex=\"";
+      for (std::size_t v = 0; v < shapes[k].vertices.size(); ++v) xml << (v > 0 ? " " : "") << shapes[k].vertices[v];
+      xml << "\"/>\n";
+    }
+  }
+  if (open) xml << "</asset>\n";
+}
+
 /// Explicit contact pairs between the geoms of different feet.
 void write_foot_pairs(Text& xml, const RobotDescription& robot, const SimConfig& config,
                       const std::vector<int>& foot_of_segment) {
@@ -113,8 +135,9 @@ std::string mujoco_mjcf(const RobotDescription& robot, const SimConfig& config,
       << "<option timestep=\"" << config.dt / config.substeps << "\" gravity=\"" << config.gravity_W
       << "\" integrator=\"Euler\" solver=\"Newton\" cone=\"elliptic\" impratio=\"" << kMujocoImpRatio << "\"/>\n"
       << "<size nconmax=\"" << kMujocoMaxContacts << "\" njmax=\"" << kMujocoMaxConstraintRows << "\"/>\n"
-      << "<default><geom solref=\"" << kMujocoContactTimeConstant << " 1\"/></default>\n"
-      << "<worldbody>\n"
+      << "<default><geom solref=\"" << kMujocoContactTimeConstant << " 1\"/></default>\n";
+  write_mesh_assets(xml, robot);
+  xml << "<worldbody>\n"
       << "<geom name=\"ground\" type=\"plane\" size=\"0 0 1\" contype=\"1\" conaffinity=\"0\" condim=\"3\" "
          "friction=\""
       << config.ground_friction << " 0 0\"/>\n";

@@ -20,8 +20,12 @@ namespace dcmstress::sim {
 inline constexpr double kMujocoContactTimeConstant = 0.01;  ///< s, contact solref (MuJoCo's default: 0.02)
 inline constexpr double kMujocoImpRatio = 10.0;             ///< 1, friction to normal impedance, elliptic cones
 inline constexpr double kMujocoLimitTimeConstant = 0.002;   ///< s, joint-limit solref (MuJoCo's default: 0.02)
-inline constexpr int kMujocoMaxContacts = 100;              ///< MJCF size nconmax
-inline constexpr int kMujocoMaxConstraintRows = 500;        ///< MJCF size njmax
+/// m, margin and gap of mesh geoms: MuJoCo's plane-mesh collision adds the
+/// hull vertices within the margin to the deepest one (up to 3), and the gap
+/// keeps those not yet touching inactive (docs/mujoco.md, "Meshes").
+inline constexpr double kMujocoMeshMargin = 0.001;
+inline constexpr int kMujocoMaxContacts = 100;        ///< MJCF size nconmax
+inline constexpr int kMujocoMaxConstraintRows = 500;  ///< MJCF size njmax
 
 /// MuJoCo body `s + 1` is segment s (body 0 is the world); geom 0 is the
 /// ground. Friction follows Bullet's rule: a link's geom has the priority and

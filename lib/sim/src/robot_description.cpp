@@ -8,6 +8,7 @@
 #include <urdf_model/model.h>
 
 #include "dcmstress/input_error.hpp"
+#include "mesh_collider.hpp"
 
 namespace dcmstress::sim {
 namespace {
@@ -37,7 +38,7 @@ struct MassSums {
 
 class Builder {
  public:
-  explicit Builder(const urdf::ModelInterface& urdf) : urdf_(urdf) {}
+  Builder(const urdf::ModelInterface& urdf, const CollisionMeshes& meshes) : urdf_(urdf), meshes_(meshes) {}
 
   RobotDescription build() {
     const urdf::LinkConstSharedPtr root = urdf_.getRoot();
@@ -146,12 +147,21 @@ class Builder {
           c.size = Eigen::Vector3d(sphere.radius, 0.0, 0.0);
           break;
         }
-        default: fail("link '" + link.name + "' <collision>", "only box, cylinder and sphere geometries are supported");
+        case urdf::Geometry::MESH: {
+          const Eigen::Isometry3d X_link_collision = c.X_owner_shape;
+          c = mesh_collider(static_cast<const urdf::Mesh&>(g), link.name, meshes_,
+                            "URDF robot '" + urdf_.getName() + "', link '" + link.name + "' <collision>");
+          c.X_owner_shape = X_link_collision * c.X_owner_shape;
+          break;
+        }
+        default:
+          fail("link '" + link.name + "' <collision>", "only box, cylinder, sphere and mesh geometries are supported");
       }
       const int used = c.kind == CollisionPrimitive::Kind::kBox        ? 3
                        : c.kind == CollisionPrimitive::Kind::kCylinder ? 2
-                                                                       : 1;
-      if (!(c.size.head(used).minCoeff() > 0.0)) {
+                       : c.kind == CollisionPrimitive::Kind::kSphere   ? 1
+                                                                       : 0;
+      if (used > 0 && !(c.size.head(used).minCoeff() > 0.0)) {
         fail("link '" + link.name + "' <collision>", "geometry sizes must be > 0 m");
       }
       in_link.push_back(c);
@@ -192,6 +202,7 @@ class Builder {
   }
 
   const urdf::ModelInterface& urdf_;
+  const CollisionMeshes& meshes_;
   RobotDescription out_;
   std::vector<MassSums> sums_;
 };
@@ -206,6 +217,8 @@ const LinkPlacement& RobotDescription::placement(std::string_view link) const {
   return it->second;
 }
 
-RobotDescription describe_robot(const urdf::ModelInterface& urdf) { return Builder(urdf).build(); }
+RobotDescription describe_robot(const urdf::ModelInterface& urdf, const CollisionMeshes& meshes) {
+  return Builder(urdf, meshes).build();
+}
 
 }  // namespace dcmstress::sim

@@ -11,6 +11,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "dcmstress/sim/sim_config.hpp"
+
 namespace urdf {
 class ModelInterface;
 }
@@ -18,10 +20,11 @@ class ModelInterface;
 namespace dcmstress::sim {
 
 struct CollisionPrimitive {
-  enum class Kind { kBox, kCylinder, kSphere };
+  enum class Kind { kBox, kCylinder, kSphere, kHull };
   Kind kind = Kind::kBox;
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // m; box: edge lengths; cylinder: (radius, length, 0)
-                                                   // along z; sphere: (radius, 0, 0)
+                                                   // along z; sphere: (radius, 0, 0); hull: unused
+  std::vector<Eigen::Vector3d> vertices;           // m, hull: the vertices of a convex hull, in the shape frame
   Eigen::Isometry3d X_owner_shape = Eigen::Isometry3d::Identity();  // in the segment frame (Segment::shapes)
                                                                     // or the link frame (link_collisions)
 };
@@ -60,8 +63,9 @@ struct RobotDescription {
   const LinkPlacement& placement(std::string_view link) const;
 };
 
+/// `meshes` gives the vertices of the URDF's <mesh> collisions.
 /// @throws dcmstress::InputError naming the robot, the element and what is
 ///         allowed when the URDF cannot be represented.
-RobotDescription describe_robot(const urdf::ModelInterface& urdf);
+RobotDescription describe_robot(const urdf::ModelInterface& urdf, const CollisionMeshes& meshes = {});
 
 }  // namespace dcmstress::sim

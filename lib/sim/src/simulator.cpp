@@ -30,22 +30,37 @@ SimConfig validated(SimConfig c) {
   return c;
 }
 
-/// A foot: its segment and its one box collision, in the foot link frame.
+/// A foot: its segment and the corners of its one collision (a box's, or a
+/// mesh hull's vertices), in the foot link frame.
 struct Foot {
   std::string link;
   int segment = 0;
-  Eigen::Isometry3d X_link_box = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d half_size = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> p_link_corners;
 };
 
 Foot make_foot(const RobotDescription& robot, const std::string& link) {
   const auto it = robot.links.find(link);
   require(it != robot.links.end(), "foot_links", "'" + link + "' is not a link of the URDF");
   const std::vector<CollisionPrimitive>& shapes = robot.link_collisions.at(link);
-  require(shapes.size() == 1 && shapes.front().kind == CollisionPrimitive::Kind::kBox, "foot_links",
-          "foot link '" + link + "' must have exactly one <collision>, a box (the sole)");
+  const bool box = shapes.size() == 1 && shapes.front().kind == CollisionPrimitive::Kind::kBox;
+  const bool hull = shapes.size() == 1 && shapes.front().kind == CollisionPrimitive::Kind::kHull;
+  require(box || hull, "foot_links",
+          "foot link '" + link + "' must have exactly one <collision>, a box or a mesh (the sole)");
   require(it->second.segment > 0, "foot_links", "foot link '" + link + "' is rigidly attached to the base");
-  return Foot{link, it->second.segment, shapes.front().X_owner_shape, 0.5 * shapes.front().size};
+  const CollisionPrimitive& shape = shapes.front();
+  Foot foot{link, it->second.segment, {}};
+  if (hull) {
+    for (const Eigen::Vector3d& p : shape.vertices) foot.p_link_corners.push_back(shape.X_owner_shape * p);
+    return foot;
+  }
+  for (const double sx : {-1.0, 1.0}) {
+    for (const double sy : {-1.0, 1.0}) {
+      for (const double sz : {-1.0, 1.0}) {
+        foot.p_link_corners.push_back(shape.X_owner_shape * Eigen::Vector3d(sx, sy, sz).cwiseProduct(0.5 * shape.size));
+      }
+    }
+  }
+  return foot;
 }
 
 struct ActiveForce {
@@ -76,7 +91,7 @@ std::vector<int> foot_of_segment(const RobotDescription& robot, const std::vecto
 struct Simulator::Impl {
   Impl(const urdf::ModelInterface& urdf, SimConfig c)
       : config(validated(std::move(c))),
-        robot(describe_robot(urdf)),
+        robot(describe_robot(urdf, config.meshes)),
         feet(make_feet(robot, config)),
         foot_index(foot_of_segment(robot, feet)),
         backend(make_backend(robot, config, foot_index, static_cast<int>(feet.size()))) {
@@ -145,15 +160,8 @@ struct Simulator::Impl {
     in.p_W_com_xy = com().head<2>();
     for (std::size_t f = 0; f < feet.size(); ++f) {
       if (!contacts[f].in_contact) continue;
-      const Eigen::Isometry3d X_W_box = link_pose(feet[f].link) * feet[f].X_link_box;
-      for (const double sx : {-1.0, 1.0}) {
-        for (const double sy : {-1.0, 1.0}) {
-          for (const double sz : {-1.0, 1.0}) {
-            in.support_points.push_back(
-                (X_W_box * Eigen::Vector3d(sx, sy, sz).cwiseProduct(feet[f].half_size)).head<2>());
-          }
-        }
-      }
+      const Eigen::Isometry3d X_W_link = link_pose(feet[f].link);
+      for (const Eigen::Vector3d& p : feet[f].p_link_corners) in.support_points.push_back((X_W_link * p).head<2>());
     }
     fall = check_fall(config.fall, in);
   }

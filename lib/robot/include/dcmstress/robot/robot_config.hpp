@@ -6,6 +6,7 @@
 /// robots/toro/robot.toml.
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,6 +45,16 @@ struct StanceConfig {
   std::vector<std::pair<std::string, double>> posture;
 };
 
+/// The URDF's <mesh> collisions: where their files are and which become boxes
+/// (docs/robots.md, "Meshes").
+struct MeshConfig {
+  /// [paths]: package name -> folder (resolved against the robot folder), for package://NAME/...
+  std::map<std::string, std::filesystem::path, std::less<>> packages;
+  std::vector<std::string> box_links;  ///< [meshes] boxes: links whose meshes collide as their bounding boxes
+  bool box_non_feet = false;           ///< [meshes] boxes = "non-feet": every link but the feet
+  std::string boxes_where;             ///< "robot.toml:line: meshes.boxes", for later checks of the links
+};
+
 struct RobotConfig {
   std::filesystem::path folder;  ///< the robot folder
   std::filesystem::path file;    ///< its robot.toml
@@ -54,7 +65,9 @@ struct RobotConfig {
   dcm::StepLimits step_limits;       ///< of the adjusted step, in the stance foot's sole frame
   control::Gains controller;         ///< default gains of the walking controller
   std::string torso_link = "torso";  ///< URDF link whose orientation the torso task holds upright
-  sim::SimConfig sim;                ///< the simulator's settings: [sim] of robot.toml, foot_links from [feet]
+  MeshConfig meshes;                 ///< [paths] and [meshes]
+  sim::SimConfig sim;                ///< the simulator's settings: [sim] of robot.toml, foot_links from [feet];
+                                     ///< its meshes filled by load_robot_assets
 };
 
 /// Reads `robot_folder`/robot.toml.

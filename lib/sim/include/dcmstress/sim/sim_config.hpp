@@ -3,6 +3,8 @@
 /// Plain configuration of the whole-body simulation (defaults in SI units).
 
 #include <limits>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,15 @@ struct FallConfig {
                                              // polygon of the feet in contact (+inf disables)
 };
 
+/// The URDF's <mesh> collisions as data: lib/sim reads no files (lib/robot
+/// reads them from the robot folder; docs/robots.md, "Meshes").
+struct CollisionMeshes {
+  /// By the <mesh filename> as the URDF writes it: m, the file's vertices in its
+  /// own frame, before the URDF's scale.
+  std::map<std::string, std::shared_ptr<const std::vector<Eigen::Vector3d>>, std::less<>> vertices;
+  std::vector<std::string> box_links;  // links whose meshes collide as their bounding boxes, not their convex hulls
+};
+
 struct SimConfig {
   EngineKind engine = EngineKind::kBullet;  // a whole-body engine (simulates_whole_body)
   double dt = 1e-3;                         // s; one step(), torques held over it
@@ -37,11 +48,12 @@ struct SimConfig {
   double foot_friction = 0.9;                                  // the foot soles
   double ground_friction = 1.0;                                // the ground
   double link_friction = 0.5;                                  // every other link
-  std::vector<std::string> foot_links = {"l_foot", "r_foot"};  // each with exactly one box collision
+  std::vector<std::string> foot_links = {"l_foot", "r_foot"};  // each with exactly one collision, a box or a mesh
   bool foot_foot_collision = false;  // let the feet collide with each other (no other self-collision)
   bool fixed_base = false;           // pin the base in place (cross-validation tests)
   Eigen::Vector3d gravity_W = Eigen::Vector3d(0.0, 0.0, -9.81);  // m/s^2
   FallConfig fall;
+  CollisionMeshes meshes;
 };
 
 }  // namespace dcmstress::sim
