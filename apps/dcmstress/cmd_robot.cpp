@@ -1,9 +1,10 @@
 /// @file
 /// `dcmstress robot info DIR`: the summary of a robot folder's model.
 /// `dcmstress robot check DIR`: validates a robot folder (URDF, robot.toml,
-/// nominal stance, the feet of both against each other, the conversion for
-/// the simulator and a standing second in it); exit status 2 with a message
-/// naming the file and key or element when something is wrong.
+/// nominal stance, collision meshes, the feet of both against each other,
+/// what each whole-body engine builds from them, then a standing second on
+/// each); exit status 2 with a message naming the file and key or element
+/// when something is wrong.
 
 #include <iostream>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "dcmstress/episode/standing_trial.hpp"
 #include "dcmstress/robot/robot_assets.hpp"
 #include "dcmstress/robot/robot_info.hpp"
+#include "dcmstress/sim/simulation_check.hpp"
 
 namespace dcmstress::app {
 
@@ -33,7 +35,10 @@ void add_robot_command(CLI::App& app) {
   check->add_option("DIR", *folder, "Robot folder, e.g. robots/toro")->required();
   check->callback([folder] {
     const std::string ok = robot::robot_check_text(*folder);
-    const std::string stood = episode::standing_trial(robot::load_robot_assets(*folder));
+    const robot::RobotAssets robot = robot::load_robot_assets(*folder);
+    sim::check_simulation(*robot.urdf, robot.config.sim, robot.q_nominal,
+                          robot.config.file.string() + " with the URDF " + robot.config.urdf.string());
+    const std::string stood = episode::standing_trial(robot);
     std::cout << ok << stood;
   });
 }

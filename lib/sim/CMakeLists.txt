@@ -21,6 +21,7 @@ add_library(dcmstress_sim
   src/mujoco_model.cpp
   src/perturbation.cpp
   src/robot_description.cpp
+  src/simulation_check.cpp
   src/simulator.cpp
   src/state_mapping.cpp
   src/support_polygon.cpp)

@@ -6,7 +6,7 @@ foreach(unit cli_plan cli_step_adjust)
     LIBS dcmstress::test_cli nlohmann_json::nlohmann_json LABELS unit)
 endforeach()
 # robot check stands the robot for 1 s in Bullet.
-dcmstress_test(test_apps_cmd_robot SOURCES test_cmd_robot.cpp LIBS dcmstress::test_cli LABELS sim)
+dcmstress_test(test_apps_cmd_robot SOURCES test_cmd_robot.cpp LIBS dcmstress::test_cli Eigen3::Eigen LABELS sim)
 dcmstress_test(test_apps_cli_help SOURCES test_cli_help.cpp LIBS dcmstress::test_cli LABELS unit)
 dcmstress_test(test_apps_cli_episode SOURCES test_cli_episode.cpp
   LIBS dcmstress::test_cli nlohmann_json::nlohmann_json LABELS sim)

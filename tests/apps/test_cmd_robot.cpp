@@ -1,7 +1,9 @@
 // `dcmstress robot info|check`, run as a user would: exit status, stdout,
 // stderr. check also passes urdfdom's own errors on (with the line of the
-// link), rejects a foot box of size 0 or smaller than the polygon, and
-// stands the robot for a second on each whole-body engine (Bullet, MuJoCo).
+// link), rejects a foot box of size 0 or smaller than the polygon, accepts
+// feet that are meshes and rejects broken ones naming the URDF, the link and
+// the file, names robot.toml and the URDF for what only the engines reject,
+// and stands the robot for a second on each whole-body engine (Bullet, MuJoCo).
 
 #include <catch2/catch.hpp>
 
@@ -10,6 +12,7 @@
 #include <string>
 
 #include "dcmstress/test/cli_runner.hpp"
+#include "dcmstress/test/mesh_files.hpp"
 
 using Catch::Matchers::Contains;
 using dcmstress::test::read_file;
@@ -90,5 +93,37 @@ TEST_CASE("robot check rejects a malformed robot folder with exit status 2 and t
   const auto run = run_cli("robot check " + broken_toro(c.file, c.from, c.to).string());
   CHECK(run.status == 2);
   CHECK_THAT(run.err, Contains(c.file) && Contains(c.message));
+  CHECK(run.out.empty());
+}
+
+TEST_CASE("robot check accepts mesh feet and rejects a broken one with the URDF, the link and the file") {
+  const auto folder = scratch_dir() / "mesh_robot";
+  dcmstress::test::write_mesh_foot_toro(folder, "robots/toro");
+  const auto good = run_cli("robot check " + folder.string());
+  CHECK(good.status == 0);
+  CHECK_THAT(good.out, Contains(": OK (TORO") && Contains("stood 1 s on bullet") && Contains("stood 1 s on mujoco"));
+
+  std::filesystem::remove(folder / "meshes" / "foot.obj");
+  const auto missing = run_cli("robot check " + folder.string());
+  CHECK(missing.status == 2);
+  CHECK_THAT(missing.err, Contains("toro.urdf: link 'r_foot' <collision> mesh 'meshes/foot.obj'") &&
+                              Contains((folder / "meshes" / "foot.obj").string() + ": no such file"));
+  CHECK(missing.out.empty());
+
+  dcmstress::test::write_text(folder / "meshes" / "foot.obj", "f 1 2 3\n");
+  const auto empty = run_cli("robot check " + folder.string());
+  CHECK(empty.status == 2);
+  CHECK_THAT(empty.err, Contains("toro.urdf: link 'r_foot'") && Contains("foot.obj"));
+}
+
+TEST_CASE("robot check names robot.toml and the URDF for what only the engines reject") {
+  // A non-foot collision of size 0: the foot checks do not see it, the engines' conversion does.
+  const std::string collision =
+      "<collision>\n      <origin xyz=\"0 0 0\" rpy=\"1.5707963267948966 0 0\"/>\n      <geometry><cylinder radius=\"";
+  const auto run =
+      run_cli("robot check " + broken_toro("toro.urdf", collision + "0.055\"", collision + "0\"").string());
+  CHECK(run.status == 2);
+  CHECK_THAT(run.err, Contains("robot.toml with the URDF") && Contains("toro.urdf: bullet: ") &&
+                          Contains("<collision>: geometry sizes must be > 0 m"));
   CHECK(run.out.empty());
 }

@@ -62,9 +62,10 @@ TEST_CASE("URDFs the simulator cannot represent are rejected by name", "[sim][ro
   CHECK_THAT(input_error_message([&] { describe_robot(*parse_urdf(one_joint_robot(revolute, ""))); }),
              Catch::Contains("link 'leg'") && Catch::Contains("mass"));
 
+  // A mesh whose vertices were not read (lib/robot reads them; test_mesh_collider.cpp).
   const std::string mesh = kLegBody + R"(<collision><geometry><mesh filename="leg.stl"/></geometry></collision>)";
   CHECK_THAT(input_error_message([&] { describe_robot(*parse_urdf(one_joint_robot(revolute, mesh))); }),
-             Catch::Contains("link 'leg'") && Catch::Contains("box, cylinder and sphere"));
+             Catch::Contains("link 'leg'") && Catch::Contains("mesh 'leg.stl'") && Catch::Contains("not given"));
 
   const std::string no_effort = R"(<joint name="spin" type="continuous"><parent link="pelvis"/><child link="leg"/>
     <axis xyz="0 0 1"/></joint>)";

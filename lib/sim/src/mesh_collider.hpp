@@ -2,7 +2,7 @@
 /// @file
 /// A URDF <mesh> collision as a collision primitive both engines build: the
 /// convex hull of its vertices, or their bounding box where the robot folder
-/// asks for it (docs/robots.md, "Meshes").
+/// asks for it (docs/toro.md, "Meshes").
 
 #include <string>
 

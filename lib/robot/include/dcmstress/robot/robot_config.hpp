@@ -46,7 +46,7 @@ struct StanceConfig {
 };
 
 /// The URDF's <mesh> collisions: where their files are and which become boxes
-/// (docs/robots.md, "Meshes").
+/// (docs/toro.md, "Meshes").
 struct MeshConfig {
   /// [paths]: package name -> folder (resolved against the robot folder), for package://NAME/...
   std::map<std::string, std::filesystem::path, std::less<>> packages;

@@ -28,7 +28,7 @@ struct FallConfig {
 };
 
 /// The URDF's <mesh> collisions as data: lib/sim reads no files (lib/robot
-/// reads them from the robot folder; docs/robots.md, "Meshes").
+/// reads them from the robot folder; docs/toro.md, "Meshes").
 struct CollisionMeshes {
   /// By the <mesh filename> as the URDF writes it: m, the file's vertices in its
   /// own frame, before the URDF's scale.
