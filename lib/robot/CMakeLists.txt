@@ -1,8 +1,9 @@
 # lib/robot: a robot folder (robots/<name>/: a URDF and robot.toml) loaded and
 # checked: the parsed settings, the controller's model with the sole frames,
-# the nominal stance, and the simulator's and controller's settings. May use
-# lib/io, lib/model, lib/control, lib/mesh (mesh files) and lib/sim's
-# configuration (its headers; it runs no simulation).
+# the nominal stance, the collision meshes, and the simulator's and
+# controller's settings. May use lib/io, lib/model, lib/control, lib/mesh
+# (mesh files) and lib/sim's configuration (its headers; it runs no
+# simulation).
 add_library(dcmstress_robot STATIC
   src/collision_meshes.cpp
   src/foot_geometry.cpp

@@ -1,6 +1,7 @@
 # lib/sim: the robot in a whole-body physics engine, Bullet's Featherstone
-# engine or MuJoCo. May use lib/common, lib/mesh (geometry, no files), Eigen and urdfdom; Bullet and MuJoCo
-# stay private: the public headers expose Eigen types only.
+# engine or MuJoCo. May use lib/common, lib/mesh (its geometry; lib/sim reads
+# no files), Eigen and urdfdom; Bullet and MuJoCo stay private: the public
+# headers expose Eigen types only.
 # MuJoCo 2.2 from Debian's libmujoco-dev (scripts/install-deps.sh). Its CMake
 # package lists /usr/include/libqhull_r/, which the package does not install,
 # so the header and the library are found directly (docs/mujoco.md).

@@ -1,7 +1,8 @@
 // Mesh files: URDF filenames resolved (package:// through the package table, relative names
 // against the URDF's folder, absolute and file:// names as they are), vertices read from STL,
 // OBJ and DAE files written here (a COLLADA unit applied, its up axis ignored), and each error
-// naming the file: unknown package, malformed package name, missing, unreadable or empty file.
+// naming the file: unknown package, malformed package name, missing, too large, unreadable or
+// empty file.
 
 #include <catch2/catch.hpp>
 
@@ -103,6 +104,10 @@ TEST_CASE("missing, unreadable and empty mesh files are errors naming the file",
   CHECK_THAT(input_error_message([&] { mesh::read_mesh_vertices(folder.path() / "junk.stl", "w"); }),
              Contains("junk.stl: cannot read it") && Contains("allowed: STL, OBJ, DAE"));
   CHECK_THAT(input_error_message([&] { mesh::read_mesh_vertices(folder.path(), "w"); }), Contains(": no such file"));
+  test::write_text(folder.path() / "huge.stl", "solid huge\n");
+  std::filesystem::resize_file(folder.path() / "huge.stl", mesh::kMaxMeshBytes + 1);  // sparse
+  CHECK_THAT(input_error_message([&] { mesh::read_mesh_vertices(folder.path() / "huge.stl", "w"); }),
+             Contains("huge.stl: 67108865 bytes (allowed: at most 67108864 bytes)"));
   test::write_text(folder.path() / "empty.stl", "solid empty\nendsolid empty\n");
   CHECK_THAT(input_error_message([&] { mesh::read_mesh_vertices(folder.path() / "empty.stl", "w"); }),
              Contains("empty.stl: has no vertices"));

@@ -1,3 +1,5 @@
+#include <cstdint>
+#include <string>
 #include <system_error>
 
 #include <assimp/Importer.hpp>
@@ -29,6 +31,11 @@ std::vector<Eigen::Vector3d> read_mesh_vertices(const std::filesystem::path& fil
   const std::string name = where + ": mesh file " + file.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) throw InputError(name + ": no such file");
+  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
+  if (ec || bytes > kMaxMeshBytes) {
+    throw InputError(name + ": " + (ec ? "cannot read its size" : std::to_string(bytes) + " bytes") +
+                     " (allowed: at most " + std::to_string(kMaxMeshBytes) + " bytes)");
+  }
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(file.string(), 0);

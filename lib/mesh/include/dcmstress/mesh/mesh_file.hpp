@@ -4,6 +4,7 @@
 /// file, and the file's vertices read with assimp (STL, OBJ, DAE and the other
 /// formats assimp reads).
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -13,6 +14,9 @@
 #include <Eigen/Core>
 
 namespace dcmstress::mesh {
+
+/// The largest mesh file read (64 MiB), checked before assimp reads it.
+inline constexpr std::uintmax_t kMaxMeshBytes = 64u << 20;
 
 /// Where the mesh filenames of one URDF are found.
 struct MeshPaths {
@@ -34,8 +38,9 @@ std::filesystem::path resolve_mesh_path(std::string_view filename, const MeshPat
 /// COLLADA's up axis is ignored, as URDF tools do: the file's coordinates are
 /// the link's). In the file's units, before the URDF's scale. `where` starts
 /// messages.
-/// @throws dcmstress::InputError naming the file for a missing file, one assimp
-///         cannot read, or one without vertices.
+/// @throws dcmstress::InputError naming the file for a missing file, one
+///         larger than kMaxMeshBytes, one assimp cannot read, or one without
+///         vertices.
 std::vector<Eigen::Vector3d> read_mesh_vertices(const std::filesystem::path& file, const std::string& where);
 
 }  // namespace dcmstress::mesh

@@ -33,7 +33,8 @@ class Simulator {
   /// a world with the robot at q = zero joints, base at the world origin.
   /// @throws dcmstress::InputError if the URDF or the config cannot be
   ///         represented (joint types, missing masses or effort limits, mesh
-  ///         collisions, unknown or malformed foot links, bad step settings).
+  ///         collisions without vertices in config.meshes or without volume,
+  ///         unknown or malformed foot links, bad step settings).
   Simulator(const urdf::ModelInterface& urdf, SimConfig config);
   ~Simulator();
   Simulator(Simulator&&) noexcept;
