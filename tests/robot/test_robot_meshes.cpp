@@ -52,6 +52,12 @@ TEST_CASE("[meshes] boxes names the links that collide as bounding boxes", "[rob
 
   test::write_mesh_foot_toro(folder.path(), test::toro_folder(), "[meshes]\nboxes = \"non-feet\"\n");
   CHECK(robot::load_robot_assets(folder.path()).config.sim.meshes.box_links.empty());  // only the feet have meshes
+  // A mesh on the left hip's first link too: "non-feet" names it, and only it.
+  test::write_box_obj(folder.path() / "meshes" / "hip.obj", Eigen::Vector3d(0.1, 0.07, 0.14));
+  edit_urdf(folder.path(), "<geometry><box size=\"0.1 0.07 0.14\"/></geometry>\n    </collision>",
+            "<geometry><mesh filename=\"meshes/hip.obj\"/></geometry>\n    </collision>");
+  CHECK(robot::load_robot_assets(folder.path()).config.sim.meshes.box_links ==
+        std::vector<std::string>{"l_hip_roll_link"});
 
   test::write_mesh_foot_toro(folder.path(), test::toro_folder(), "[meshes]\nboxes = [\"nosuch\"]\n");
   CHECK_THAT(load_error(folder.path()),
