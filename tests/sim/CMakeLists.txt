@@ -43,3 +43,8 @@ dcmstress_test(test_sim_toro_world SOURCES test_toro_world.cpp
   LIBS dcmstress::sim dcmstress::model dcmstress::test_toro LABELS sim)
 dcmstress_test(test_sim_body_error SOURCES test_body_error.cpp LIBS dcmstress::sim LABELS unit)
 target_include_directories(test_sim_body_error PRIVATE ${SIM_PRIVATE})
+# TORO with mesh feet written by the test against its box feet (lib/robot reads the meshes).
+dcmstress_test(test_sim_mesh_feet SOURCES test_mesh_feet.cpp
+  LIBS dcmstress::sim dcmstress::model dcmstress::test_toro LABELS sim)
+dcmstress_test(test_sim_mesh_collider SOURCES test_mesh_collider.cpp LIBS dcmstress::sim LABELS unit)
+target_include_directories(test_sim_mesh_collider PRIVATE ${SIM_PRIVATE})

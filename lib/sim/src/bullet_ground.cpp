@@ -43,7 +43,10 @@ void add_part(btCollisionShape* shape, const btTransform& X_W_part, int kind, co
 void add_ground_parts(const World& world, const SimConfig& config, int group, int mask,
                       btMultiBodyDynamicsWorld& dynamics, std::vector<std::unique_ptr<btCollisionShape>>& shapes,
                       std::vector<std::unique_ptr<btCollisionObject>>& parts) {
-  shapes.push_back(std::make_unique<btBoxShape>(btVector3(kGroundHalfSize, kGroundHalfSize, kGroundHalfThickness)));
+  // Boxes with polyhedral features: mesh hulls meet them by polyhedral clipping (docs/bullet.md, "Meshes").
+  auto ground = std::make_unique<btBoxShape>(btVector3(kGroundHalfSize, kGroundHalfSize, kGroundHalfThickness));
+  ground->initializePolyhedralFeatures();
+  shapes.push_back(std::move(ground));
   add_part(shapes.back().get(),
            btTransform(btQuaternion::getIdentity(), btVector3(0.0, 0.0, world.base_height - kGroundHalfThickness)),
            kGroundPart, world, config, group, mask, dynamics, parts);
@@ -51,6 +54,7 @@ void add_ground_parts(const World& world, const SimConfig& config, int group, in
   for (const WorldBox& box : world.boxes) {
     auto shape = std::make_unique<btBoxShape>(to_bt(box.half_size));
     shape->setMargin(std::min(kBoxMargin, 0.5 * box.half_size.minCoeff()));
+    shape->initializePolyhedralFeatures();
     shapes.push_back(std::move(shape));
     add_part(shapes.back().get(), to_bt(box.X_W_box), box.obstacle ? kObstaclePart : kGroundPart, world, config, group,
              mask, dynamics, parts);

@@ -8,6 +8,7 @@
 #include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -57,6 +58,13 @@ btCollisionShape* make_primitive(const CollisionPrimitive& p, std::vector<std::u
       shape = std::make_unique<btCylinderShapeZ>(btVector3(p.size.x(), p.size.x(), 0.5 * p.size.y()));
       break;
     case CollisionPrimitive::Kind::kSphere: shape = std::make_unique<btSphereShape>(p.size.x()); break;
+    case CollisionPrimitive::Kind::kHull: {
+      auto hull = std::make_unique<btConvexHullShape>(p.vertices.front().data(), static_cast<int>(p.vertices.size()),
+                                                      static_cast<int>(sizeof(Eigen::Vector3d)));
+      hull->initializePolyhedralFeatures();
+      shape = std::move(hull);
+      break;
+    }
   }
   if (p.kind != CollisionPrimitive::Kind::kSphere) shape->setMargin(kShapeMargin);
   shapes.push_back(std::move(shape));

@@ -28,6 +28,10 @@ inline constexpr int kMujocoMaxContactsHeightField = 300;       ///< MJCF size n
 inline constexpr int kMujocoMaxRowsHeightField = 1500;          ///< MJCF size njmax with a height field
 inline constexpr double kMujocoHeightFieldBase = 0.1;           ///< m, the height field's solid below its lowest vertex
 inline constexpr double kMujocoHeightFieldElevationMin = 1e-6;  ///< m, the elevation range of a flat height field
+/// m, margin and gap of mesh geoms: MuJoCo's plane-mesh collision adds the
+/// hull vertices within the margin to the deepest one (up to 3), and the gap
+/// keeps those not yet touching inactive (docs/mujoco.md, "Meshes").
+inline constexpr double kMujocoMeshMargin = 0.001;
 
 /// MuJoCo body `s + 1` is segment s (body 0 is the world); the geoms of body
 /// 0 are the static world: geom 0 the ground plane (at world.base_height),

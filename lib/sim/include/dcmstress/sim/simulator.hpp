@@ -35,8 +35,9 @@ class Simulator {
   /// joints, base at the world origin.
   /// @throws dcmstress::InputError if the URDF or the config cannot be
   ///         represented (joint types, missing masses or effort limits, mesh
-  ///         collisions, unknown or malformed foot links, bad step settings),
-  ///         or a field of `world` or `error` is out of range (world.hpp).
+  ///         collisions without vertices in config.meshes or without volume,
+  ///         unknown or malformed foot links, bad step settings), or a field
+  ///         of `world` or `error` is out of range (world.hpp).
   Simulator(const urdf::ModelInterface& urdf, SimConfig config, World world = {}, BodyError error = {});
   ~Simulator();
   Simulator(Simulator&&) noexcept;
