@@ -15,3 +15,6 @@ target_compile_definitions(bench_control_tick PRIVATE DCMSTRESS_SOURCE_DIR="${PR
 dcmstress_bench(bench_engines SOURCES bench_engines.cpp LIBS dcmstress::episode dcmstress::test_toro)
 target_include_directories(bench_engines PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim)
 target_compile_definitions(bench_engines PRIVATE DCMSTRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A complete synthetic journal of a campaign (bench/journal-rss.sh), no simulation.
+add_executable(synthetic_journal synthetic_journal.cpp)
+target_link_libraries(synthetic_journal PRIVATE dcmstress::campaign)

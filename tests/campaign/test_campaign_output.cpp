@@ -53,6 +53,13 @@ fs::path fresh_folder(const std::string& name) {
   return dir;
 }
 
+/// A journal file (outside any output folder) of these records, in this order.
+fs::path journal_of(const std::string& name, const std::vector<EpisodeRecord>& records) {
+  std::string text = episodes_csv_header(kSpec);
+  for (const EpisodeRecord& r : records) text += episodes_csv_row(kSpec, r);
+  return dcmstress::test::write_file(name + "-journal.csv", text);
+}
+
 }  // namespace
 
 TEST_CASE("the result files are those of run, merge and max-push, and the heat maps", "[campaign_output]") {
@@ -111,9 +118,12 @@ TEST_CASE("campaign.json is stable and names the robot, strategies, seed and par
 TEST_CASE("write_results writes the result files of a few records", "[campaign_output]") {
   const fs::path out = fresh_folder("results");
   // Cases 0 and 1 are 90 deg at 10 and 20 N s, case 2 is 180 deg at 10 N s.
-  write_results(out, kSpec,
-                {record(3, Outcome::Recovered), record(0, Outcome::Recovered), record(4, Outcome::Error),
-                 record(2, Outcome::Fell), record(1, Outcome::Recovered)});
+  const RecoveryTable table = write_results(
+      out, kSpec,
+      {journal_of("results", {record(3, Outcome::Recovered), record(0, Outcome::Recovered), record(4, Outcome::Error),
+                              record(2, Outcome::Fell), record(1, Outcome::Recovered)})});
+  CHECK(table.totals[0].n == 2);
+  CHECK(table.totals[1].recovered == 2);
 
   const std::string episodes = read_file(out / "episodes.csv");
   CHECK_THAT(episodes, StartsWith(episodes_csv_header(kSpec) + "0,ankle,bullet,3,SS,0.05,90,10,0.1,recovered,"));
@@ -174,10 +184,29 @@ TEST_CASE("write_results writes the result files of a few records", "[campaign_o
   // Any order of the same records gives the same files.
   const fs::path again = fresh_folder("results-again");
   write_results(again, kSpec,
-                {record(0, Outcome::Recovered), record(1, Outcome::Recovered), record(2, Outcome::Fell),
-                 record(3, Outcome::Recovered), record(4, Outcome::Error)});
+                {journal_of("again",
+                            {record(0, Outcome::Recovered), record(1, Outcome::Recovered), record(2, Outcome::Fell),
+                             record(3, Outcome::Recovered), record(4, Outcome::Error)})});
   for (const char* name : {"episodes.csv", "recovery.csv", "summary.json", "report.md", "recovery_ankle.svg"})
     CHECK(read_file(again / name) == read_file(out / name));
+
+  // Split over two journals, with an episode in both: the same files.
+  const fs::path split = fresh_folder("results-split");
+  write_results(split, kSpec,
+                {journal_of("split-a", {record(4, Outcome::Error), record(1, Outcome::Recovered)}),
+                 journal_of("split-b", {record(3, Outcome::Recovered), record(0, Outcome::Recovered),
+                                        record(2, Outcome::Fell), record(1, Outcome::Recovered)})});
+  for (const char* name : {"episodes.csv", "recovery.csv", "summary.json", "report.md", "recovery_ankle.svg"})
+    CHECK(read_file(split / name) == read_file(out / name));
+}
+
+TEST_CASE("write_results refuses an episode with two different rows and writes no episodes.csv", "[campaign_output]") {
+  const fs::path out = fresh_folder("results-clash");
+  CHECK_THROWS_WITH(write_results(out, kSpec,
+                                  {journal_of("clash-a", {record(0, Outcome::Recovered), record(1, Outcome::Fell)}),
+                                   journal_of("clash-b", {record(1, Outcome::Recovered)})}),
+                    "episode 1 has two different rows in the journals");
+  CHECK(fs::is_empty(out));
 }
 
 TEST_CASE("manifest.json holds the RunInfo fields and the campaign's counts", "[campaign_output]") {

@@ -98,10 +98,6 @@ TEST_CASE("pending episodes are the shard's episodes the journal lacks, in index
   const PendingTasks third = pending_episodes(spec(), empty, Shard{2, 3});
   CHECK(third.report.total == 2);
   CHECK(third.todo == std::vector<std::size_t>{2, 5});
-
-  CHECK(input_error_message([&] {
-          pending_episodes(spec(), some, Shard{1, 2});
-        }) == "the journal holds episode 0, which is not of shard 1/2");
 }
 
 TEST_CASE("the journal sink appends each row, counts it and shows the observer its record", "[campaign_runner]") {
@@ -118,8 +114,8 @@ TEST_CASE("the journal sink appends each row, counts it and shows the observer i
   CHECK(sink.report().done == 3);
   CHECK(sink.report().ran == 2);
   CHECK(read_file(file) == episodes_csv_header(spec()) + row(0) + row(3) + row(4));
-  REQUIRE(journal.records().size() == 3);
-  CHECK(journal.records()[2].index == 4);
+  CHECK(journal.rows() == 3);
+  CHECK(journal.done(4));
   REQUIRE(observer.seen.size() == 2);
   CHECK(observer.seen[0].index == 3);
   CHECK(observer.seen[0].done == 2);
@@ -133,7 +129,8 @@ TEST_CASE("the journal sink appends each row, counts it and shows the observer i
   unobserved.finished(row(6));
   CHECK(unobserved.report().done == 4);
   CHECK(unobserved.report().ran == 1);
-  CHECK(journal.records().back().index == 6);
+  CHECK(journal.done(6));
+  CHECK_FALSE(journal.done(7));
 }
 
 TEST_CASE("an injected failure is an error record with the message; no episode runs", "[campaign_runner]") {

@@ -48,6 +48,13 @@ const std::string kRow3 =
 const std::string kRow5 =
     "5,ankle+stepping,bullet,3,SS,0.05,180,10,0.1,error,injected failure (test hook),,0,0,0,0,0,0,,,0,,,,\n";
 
+/// The records of a journal file, in its order.
+std::vector<EpisodeRecord> records_of(const fs::path& file, const CampaignSpec& spec = kSpec) {
+  std::vector<EpisodeRecord> records;
+  read_journal(file, spec, [&records](const EpisodeRecord& r, std::string_view) { records.push_back(r); });
+  return records;
+}
+
 fs::path fresh_file(const std::string& name) {
   const fs::path file = scratch_dir() / name;
   fs::remove(file);
@@ -59,7 +66,7 @@ fs::path fresh_file(const std::string& name) {
 TEST_CASE("a new journal holds the header of episodes.csv", "[episode_journal]") {
   const fs::path file = fresh_file("new.csv");
   const EpisodeJournal journal(file, kSpec);
-  CHECK(journal.records().empty());
+  CHECK(journal.rows() == 0);
   CHECK(read_file(file) == episodes_csv_header(kSpec));
 }
 
@@ -71,21 +78,33 @@ TEST_CASE("appended rows are on disk at once and read back as records on reopeni
     CHECK(read_file(file) == episodes_csv_header(kSpec) + kRow3);
     journal.append(kRow0);
     journal.append(kRow5);
-    REQUIRE(journal.records().size() == 3);
-    CHECK(journal.records()[0].index == 3);
+    CHECK(journal.rows() == 3);
+    CHECK(journal.done(3));
   }
   CHECK(read_file(file) == episodes_csv_header(kSpec) + kRow3 + kRow0 + kRow5);
   const EpisodeJournal reopened(file, kSpec);
-  REQUIRE(reopened.records().size() == 3);
-  CHECK(reopened.records()[0].index == 3);  // journal order, not index order
-  CHECK(reopened.records()[0].strategy == 1);
-  CHECK(reopened.records()[0].outcome == Outcome::Fell);
-  CHECK(reopened.records()[0].fall_time == 2.9);
-  CHECK(reopened.records()[1].index == 0);
-  CHECK(reopened.records()[1].values == std::vector<double>{3, 0, 0.05, 90, 10, 0.1});
-  CHECK(reopened.records()[2].reason == "injected failure (test hook)");
+  CHECK(reopened.rows() == 3);
+  for (std::size_t k = 0; k < 8; ++k) CHECK(reopened.done(k) == (k == 0 || k == 3 || k == 5));
+  const std::vector<EpisodeRecord> records = records_of(file);
+  REQUIRE(records.size() == 3);
+  CHECK(records[0].index == 3);  // journal order, not index order
+  CHECK(records[0].strategy == 1);
+  CHECK(records[0].outcome == Outcome::Fell);
+  CHECK(records[0].fall_time == 2.9);
+  CHECK(records[1].index == 0);
+  CHECK(records[1].values == std::vector<double>{3, 0, 0.05, 90, 10, 0.1});
+  CHECK(records[2].reason == "injected failure (test hook)");
   for (std::size_t k = 0; k < 3; ++k)
-    CHECK(episodes_csv_row(kSpec, reopened.records()[k]) == (k == 0 ? kRow3 : k == 1 ? kRow0 : kRow5));
+    CHECK(episodes_csv_row(kSpec, records[k]) == (k == 0 ? kRow3 : k == 1 ? kRow0 : kRow5));
+}
+
+TEST_CASE("append returns the record of the row", "[episode_journal]") {
+  const fs::path file = fresh_file("append.csv");
+  EpisodeJournal journal(file, kSpec);
+  const EpisodeRecord r = journal.append(kRow3);
+  CHECK(r.index == 3);
+  CHECK(r.outcome == Outcome::Fell);
+  CHECK(episodes_csv_row(kSpec, r) == kRow3);
 }
 
 TEST_CASE("a row that is not of this campaign is not appended", "[episode_journal]") {
@@ -94,7 +113,7 @@ TEST_CASE("a row that is not of this campaign is not appended", "[episode_journa
   CHECK_THROWS_AS(journal.append("9,hip,bullet,3,SS,0.05,90,10,0.1,fell,x,,1,0,0,0,0,0,,,0,,,,\n"),
                   dcmstress::InputError);
   CHECK_THROWS_AS(journal.append("9,ankle\n"), dcmstress::InputError);
-  CHECK(journal.records().empty());
+  CHECK(journal.rows() == 0);
   CHECK(read_file(file) == episodes_csv_header(kSpec));
 }
 
@@ -103,8 +122,8 @@ TEST_CASE("a torn last line is dropped on reopening and the journal goes on afte
   std::ofstream(file) << episodes_csv_header(kSpec) << kRow0 << "3,ankle+stepping,bullet,3,SS,0.0";
   {
     EpisodeJournal journal(file, kSpec);
-    REQUIRE(journal.records().size() == 1);
-    CHECK(journal.records()[0].index == 0);
+    CHECK(journal.rows() == 1);
+    CHECK(journal.done(0));
     CHECK(read_file(file) == episodes_csv_header(kSpec) + kRow0);
     journal.append(kRow3);
   }
@@ -134,7 +153,7 @@ TEST_CASE("read_journal reads the complete rows and leaves the file as it is", "
   const fs::path file = fresh_file("read.csv");
   const std::string text = episodes_csv_header(kSpec) + kRow5 + kRow0 + "3,ankle+stepping,bullet,3,S";
   std::ofstream(file) << text;
-  const std::vector<EpisodeRecord> records = read_journal(file, kSpec);
+  const std::vector<EpisodeRecord> records = records_of(file);
   REQUIRE(records.size() == 2);
   CHECK(records[0].index == 5);
   CHECK(records[0].outcome == Outcome::Error);
@@ -144,11 +163,11 @@ TEST_CASE("read_journal reads the complete rows and leaves the file as it is", "
   const fs::path bad = fresh_file("read-bad.csv");
   std::ofstream(bad) << episodes_csv_header(kSpec) << kRow0 << kRow3
                      << "5,ankle,bullet,3,SS,0.05,180,10,0.1,lost,x,,1,0,0,0,0,0,,,0,,,,\n";
-  CHECK(input_error_message([&] { read_journal(bad, kSpec); }) ==
+  CHECK(input_error_message([&] { records_of(bad); }) ==
         bad.string() + ":4: outcome 'lost' (allowed: recovered, fell, error)");
-  CHECK_THAT(input_error_message([&] { read_journal(bad, kOther); }),
+  CHECK_THAT(input_error_message([&] { records_of(bad, kOther); }),
              Contains(bad.string() + ":1: the header is not this campaign's"));
-  CHECK_THAT(input_error_message([&] { read_journal(scratch_dir() / "no-such-journal.csv", kSpec); }),
+  CHECK_THAT(input_error_message([&] { records_of(scratch_dir() / "no-such-journal.csv"); }),
              Contains("no-such-journal.csv"));
 }
 
@@ -160,6 +179,7 @@ TEST_CASE("a journal that parses but is not this campaign's run is refused namin
   // kRow0 is episode 0 (direction 90, impulse 10), kRow3 episode 3 (90, 20).
   const Case c = GENERATE(
       Case{kRow0 + kRow3 + kRow0, ":4: episode 0 is journalled twice (first at "},
+      Case{kRow3 + kRow0 + kRow3, ":4: episode 3 is journalled twice (first at "},
       Case{kRow0 + "3,ankle+stepping,bullet,3,SS,0.05,180,20,0.1,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,,,0,,,,\n",
            ":3: column push.direction_deg: 180 is not the campaign's 90 for episode 3; the journal was edited"},
       Case{"3,ankle+stepping,bullet,3,SS,0.05,90,20,0.2,fell,pelvis_low,2.9,2.9,3,0.3,0.1,0.2,0.04,,,0,,,,\n",
@@ -189,7 +209,8 @@ TEST_CASE("a journal that parses but is not this campaign's run is refused namin
   CHECK_THAT(input_error_message([&] { const EpisodeJournal journal(file, kSpec); }),
              Catch::Matchers::StartsWith(file.string() + c.message));
   CHECK(read_file(file) == text);
-  CHECK_THAT(input_error_message([&] { read_journal(file, kSpec); }),
+  CHECK_THAT(input_error_message([&] { records_of(file); }), Catch::Matchers::StartsWith(file.string() + c.message));
+  CHECK_THAT(input_error_message([&] { parse_journal(text, file, kSpec, dcmstress::executor::Shard{}); }),
              Catch::Matchers::StartsWith(file.string() + c.message));
 }
 
@@ -201,5 +222,27 @@ TEST_CASE("a journal row of another shard is refused naming the line", "[episode
              }),
              Catch::Matchers::StartsWith(file.string() + ":2: episode 0 is not of shard 1/2"));
   std::ofstream(file) << episodes_csv_header(kSpec) << kRow3 << kRow5;
-  CHECK(EpisodeJournal(file, kSpec, dcmstress::executor::Shard{1, 2}).records().size() == 2);
+  CHECK(EpisodeJournal(file, kSpec, dcmstress::executor::Shard{1, 2}).rows() == 2);
+}
+
+TEST_CASE("an index twice names the line of its first row, found again in the file", "[episode_journal]") {
+  const fs::path file = fresh_file("twice.csv");
+  const std::string text = episodes_csv_header(kSpec) + kRow0 + kRow3 + kRow5 + kRow3;
+  std::ofstream(file) << text;
+  const std::string message = file.string() + ":5: episode 3 is journalled twice (first at " + file.string() +
+                              ":3); delete one of the rows, or start over with --force";
+  CHECK(input_error_message([&] { const EpisodeJournal journal(file, kSpec); }) == message);
+  CHECK(input_error_message([&] { records_of(file); }) == message);
+  CHECK(input_error_message([&] { parse_journal(text, file, kSpec, dcmstress::executor::Shard{}); }) == message);
+  CHECK(read_file(file) == text);
+}
+
+TEST_CASE("a journal line longer than the limit is refused naming its line", "[episode_journal]") {
+  const fs::path file = fresh_file("long.csv");
+  const std::string text = episodes_csv_header(kSpec) + kRow0 + std::string(20000, 'x') + "\n";
+  std::ofstream(file) << text;
+  const std::string message = file.string() + ":3: the line has 20000 characters (allowed: at most 10000)";
+  CHECK(input_error_message([&] { const EpisodeJournal journal(file, kSpec); }) == message);
+  CHECK(input_error_message([&] { parse_journal(text, file, kSpec, dcmstress::executor::Shard{}); }) == message);
+  CHECK(read_file(file) == text);
 }

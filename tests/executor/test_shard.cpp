@@ -1,14 +1,12 @@
 // Shards: K/N parsing with located errors, membership, and the tasks a
-// shard's run still has to do given its journal.
+// shard's run still has to do given what its journal holds.
 
 #include <catch2/catch.hpp>
 
 #include <vector>
 
 #include "dcmstress/executor/shard.hpp"
-#include "dcmstress/input_error.hpp"
 
-using dcmstress::InputError;
 using dcmstress::executor::parse_shard;
 using dcmstress::executor::pending_tasks;
 using dcmstress::executor::Shard;
@@ -24,14 +22,12 @@ TEST_CASE("K/N parses with 0 <= K < N; anything else names the option", "[shard]
     CHECK_THROWS_WITH(parse_shard(bad, "--shard"), Catch::Matchers::StartsWith(std::string("--shard: '") + bad + "'"));
 }
 
-TEST_CASE("pending tasks: the shard's tasks the journal lacks, in index order", "[shard]") {
-  const std::vector<std::size_t> done{4, 1, 4};
-  const auto pending = pending_tasks(10, Shard{1, 3}, done, "episode");
+TEST_CASE("pending tasks: the shard's tasks not done, in index order", "[shard]") {
+  const std::vector<bool> done{false, true, false, false, true, false, false, false, false, false};
+  const auto pending = pending_tasks(10, Shard{1, 3}, [&done](std::size_t i) { return bool(done.at(i)); });
   CHECK(pending.report.total == 3);  // 1, 4, 7
-  CHECK(pending.report.done == 2);   // a task journalled twice counts once
+  CHECK(pending.report.done == 2);
   CHECK(pending.todo == std::vector<std::size_t>{7});
   CHECK_FALSE(pending.report.complete());
-  const std::vector<std::size_t> foreign{2};
-  CHECK_THROWS_WITH(pending_tasks(10, Shard{1, 3}, foreign, "episode"),
-                    "the journal holds episode 2, which is not of shard 1/3");
+  CHECK(pending_tasks(10, Shard{0, 1}, [](std::size_t) { return true; }).report.complete());
 }

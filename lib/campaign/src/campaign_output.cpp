@@ -14,9 +14,13 @@
 #include "dcmstress/control/strategy.hpp"
 #include "dcmstress/episode/episode_output.hpp"
 #include "dcmstress/episode/episode_toml.hpp"
+#include "dcmstress/executor/line_journal.hpp"
 #include "dcmstress/executor/manifest.hpp"
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/io/csv_fields.hpp"
+#include "dcmstress/io/external_sort.hpp"
+#include "dcmstress/io/file_writer.hpp"
+#include "dcmstress/io/input_limits.hpp"
 #include "dcmstress/io/svg_heat_map.hpp"
 #include "dcmstress/io/text_file.hpp"
 #include "dcmstress/sim/engine_kind.hpp"
@@ -25,6 +29,11 @@ namespace dcmstress::campaign {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// The index a journal row starts with (rows of checked journals start with one).
+std::size_t row_index(std::string_view row) {
+  return io::parse_number<std::size_t>(row.substr(0, row.find(','))).value_or(0);
+}
 
 std::string file_name_of(const control::Strategy& strategy) {
   std::string name = control::strategy_name(strategy);
@@ -175,31 +184,53 @@ void write_manifest(const fs::path& out, const CampaignSpec& spec, const RunInfo
   io::write_file_atomically(out / "manifest.json", j.dump(2) + "\n");
 }
 
-std::string results_markdown(const CampaignSpec& spec, const std::vector<EpisodeRecord>& records) {
-  return recovery_markdown(spec, recovery_table(spec, records));
-}
+RecoveryTable write_results(const fs::path& out, const CampaignSpec& spec, const std::vector<fs::path>& journals) {
+  const std::string header = episodes_csv_header(spec);
+  io::ExternalSort rows(out, ".episodes-sort-", kResultsSortBuffer,
+                        [](std::string_view a, std::string_view b) { return row_index(a) < row_index(b); });
+  for (const fs::path& journal : journals)
+    executor::scan_journal(journal, header, "the header is not this campaign's", io::kJournalLimits,
+                           [&rows](std::string_view row, std::size_t) { rows.add(row); });
 
-void write_results(const fs::path& out, const CampaignSpec& spec, std::vector<EpisodeRecord> records) {
-  std::sort(records.begin(), records.end(),
-            [](const EpisodeRecord& a, const EpisodeRecord& b) { return a.index < b.index; });
-  std::string csv = episodes_csv_header(spec);
-  for (const EpisodeRecord& r : records) csv += episodes_csv_row(spec, r);
-  io::write_file_atomically(out / "episodes.csv", csv);
+  RecoveryTable table = empty_recovery_table(spec);
+  PairedCounter pairs(spec, table);
+  IndicatorTablesBuilder indicator_values(spec, table, out, kResultsSortBuffer);
+  std::size_t episodes = 0;
+  io::FileWriter csv(out / "episodes.csv", io::FileWriter::Mode::Atomic);
+  csv.write(header);
+  std::string last;  // the row written last
+  std::size_t last_index = 0;
+  rows.merge([&](std::string_view row) {
+    const EpisodeRecord r = parse_episodes_csv_row(spec, row, "a journal row");
+    std::string text = episodes_csv_row(spec, r);
+    if (episodes > 0 && r.index == last_index) {
+      if (text != last)
+        throw InputError("episode " + std::to_string(r.index) + " has two different rows in the journals");
+      return;
+    }
+    csv.write(text);
+    count_record(spec, table, r);
+    pairs.add(r);
+    indicator_values.add(r);
+    ++episodes;
+    last = std::move(text);
+    last_index = r.index;
+  });
+  csv.commit();
 
-  const RecoveryTable table = recovery_table(spec, records);
   io::write_file_atomically(out / "recovery.csv", recovery_csv(spec, table));
-  const std::vector<IndicatorTable> indicators = indicator_tables(spec, table, records);
+  const std::vector<IndicatorTable> indicators = indicator_values.finish();
   io::write_file_atomically(out / "indicators.csv", indicators_csv(spec, table, indicators));
-  nlohmann::json summary{{"episodes", records.size()},
+  nlohmann::json summary{{"episodes", episodes},
                          {"engine", sim::engine_name(spec.base.engine)},
                          {"table", {{"x", spec.x.parameter}, {"y", spec.y.parameter}}},
                          {"strategies", strategy_totals(spec, table)}};
-  const std::vector<PairedComparison> paired = paired_comparisons(spec, table, records);
+  const std::vector<PairedComparison> paired = pairs.finish();
   if (!paired.empty()) summary["paired"] = paired_json(spec, table, paired);
   summary["indicators"] = indicators_json(spec, indicators);
   io::write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
 
-  std::string report = "# Campaign report\n\n" + std::to_string(records.size()) + " episodes on " +
+  std::string report = "# Campaign report\n\n" + std::to_string(episodes) + " episodes on " +
                        std::string(sim::engine_name(spec.base.engine)) + ", seed " + std::to_string(spec.seed) +
                        "; recovery rate [Wilson 95 % interval] (n) per bin of " + spec.y.parameter + " (rows) and " +
                        spec.x.parameter + " (columns); `error` episodes are left out of n.\n\n" +
@@ -228,6 +259,7 @@ void write_results(const fs::path& out, const CampaignSpec& spec, std::vector<Ep
     report += "![" + name + "](" + name + ")\n";
   }
   io::write_file_atomically(out / "report.md", report);
+  return table;
 }
 
 }  // namespace dcmstress::campaign

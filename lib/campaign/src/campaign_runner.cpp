@@ -24,17 +24,15 @@ EpisodeRecord run_campaign_episode(const robot::RobotAssets& robot, const Campai
 
 executor::PendingTasks pending_episodes(const CampaignSpec& spec, const EpisodeJournal& journal,
                                         const executor::Shard& shard) {
-  std::vector<std::size_t> done;
-  for (const EpisodeRecord& r : journal.records()) done.push_back(r.index);
-  return executor::pending_tasks(episode_count(spec), shard, done, "episode");
+  return executor::pending_tasks(episode_count(spec), shard, [&journal](std::size_t i) { return journal.done(i); });
 }
 
 void JournalSink::finished(std::string row) {
   const std::lock_guard lock(mutex_);
-  journal_.append(row);
+  const EpisodeRecord record = journal_.append(row);
   ++report_.done;
   ++report_.ran;
-  if (observer_) observer_->on_result(journal_.records().back(), report_.done, report_.total);
+  if (observer_) observer_->on_result(record, report_.done, report_.total);
 }
 
 }  // namespace dcmstress::campaign

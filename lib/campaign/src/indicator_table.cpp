@@ -1,7 +1,16 @@
 #include "dcmstress/campaign/indicator_table.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -11,11 +20,56 @@
 namespace dcmstress::campaign {
 namespace {
 
-double quantile(const std::vector<double>& sorted, double p) {
-  const double h = static_cast<double>(sorted.size() - 1) * p;
+constexpr std::array<double, 3> kQuartileP{0.25, 0.5, 0.75};
+
+/// Where quantile p of n sorted values lies: between order statistics lo and hi, at h.
+struct QuantileAt {
+  double h;
+  std::size_t lo, hi;
+};
+
+QuantileAt quantile_at(std::size_t n, double p) {
+  const double h = static_cast<double>(n - 1) * p;
   const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+  return {h, lo, std::min(lo + 1, n - 1)};
+}
+
+/// The quartiles of n > 0 sorted values, `at(k)` the k-th.
+template <typename At>
+Quartiles quartiles_of_sorted(std::size_t n, const At& at) {
+  std::array<double, 3> q{};
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    const QuantileAt a = quantile_at(n, kQuartileP[k]);
+    q[k] = at(a.lo) + (a.h - static_cast<double>(a.lo)) * (at(a.hi) - at(a.lo));
+  }
+  return Quartiles{n, q[0], q[1], q[2]};
+}
+
+/// A double's bits as an unsigned number of the same order (-0 before 0).
+std::uint64_t ordered_bits(double value) {
+  const auto bits = std::bit_cast<std::uint64_t>(value);
+  constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+  return bits & kSign ? ~bits : bits | kSign;
+}
+
+double from_ordered_bits(std::uint64_t bits) {
+  constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+  return std::bit_cast<double>(bits & kSign ? bits ^ kSign : ~bits);
+}
+
+/// A sort line: the group and the value as fixed-width hexadecimal, so that text order is (group, value) order.
+constexpr int kGroupDigits = 8, kValueDigits = 16;
+
+std::string value_line(std::size_t group, double value) {
+  char line[kGroupDigits + kValueDigits + 1];
+  std::snprintf(line, sizeof line, "%08zx%016llx", group, static_cast<unsigned long long>(ordered_bits(value)));
+  return std::string(line, kGroupDigits + kValueDigits);
+}
+
+std::uint64_t hex_number(std::string_view text) {
+  std::uint64_t v = 0;
+  std::from_chars(text.data(), text.data() + text.size(), v, 16);
+  return v;
 }
 
 bool binned(const CampaignSpec& spec, const Indicator& indicator) {
@@ -50,10 +104,7 @@ Quartiles quartiles(std::vector<double> values) {
   q.n = values.size();
   if (values.empty()) return q;
   std::sort(values.begin(), values.end());
-  q.q1 = quantile(values, 0.25);
-  q.median = quantile(values, 0.5);
-  q.q3 = quantile(values, 0.75);
-  return q;
+  return quartiles_of_sorted(values.size(), [&values](std::size_t k) { return values[k]; });
 }
 
 std::vector<IndicatorTable> indicator_tables(const CampaignSpec& spec, const RecoveryTable& table,
@@ -85,6 +136,86 @@ std::vector<IndicatorTable> indicator_tables(const CampaignSpec& spec, const Rec
       }
     }
     tables.push_back(std::move(t));
+  }
+  return tables;
+}
+
+IndicatorTablesBuilder::IndicatorTablesBuilder(const CampaignSpec& spec, const RecoveryTable& table,
+                                               std::filesystem::path folder, std::size_t buffer_bytes)
+    : spec_(spec),
+      table_(table),
+      cells_(1 + table.x_bins.size() * table.y_bins.size()),
+      counts_(indicators().size() * spec.strategies.size() * cells_, 0),
+      sort_(std::move(folder), ".indicator-sort-", buffer_bytes,
+            [](std::string_view a, std::string_view b) { return a < b; }) {
+  if (counts_.size() >= (std::size_t{1} << (4 * kGroupDigits)))
+    throw std::length_error("IndicatorTablesBuilder: " + std::to_string(counts_.size()) + " groups");
+}
+
+std::size_t IndicatorTablesBuilder::group(std::size_t indicator, std::size_t strategy, std::size_t cell) const {
+  return (indicator * spec_.strategies.size() + strategy) * cells_ + cell;
+}
+
+void IndicatorTablesBuilder::add_value(std::size_t g, double value) {
+  ++counts_[g];
+  sort_.add(value_line(g, value));
+}
+
+void IndicatorTablesBuilder::add(const EpisodeRecord& r) {
+  if (r.outcome == episode::Outcome::Error) return;
+  const std::span<const Indicator> all = indicators();
+  const auto bin = spec_.indicators.empty() ? std::nullopt : record_bin(spec_, table_, r);
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const std::optional<double> value = all[k].value(r);
+    if (!value) continue;
+    add_value(group(k, r.strategy, 0), *value);
+    if (bin && binned(spec_, all[k]))
+      add_value(group(k, r.strategy, 1 + bin->first * table_.y_bins.size() + bin->second), *value);
+  }
+}
+
+std::vector<IndicatorTable> IndicatorTablesBuilder::finish() {
+  // Each group's sorted values stream past; only those at the quartiles' order statistics are kept.
+  std::vector<Quartiles> quartiles(counts_.size());
+  std::size_t current = counts_.size(), position = 0;
+  std::map<std::size_t, double> picked;  // order statistic -> value, of the current group
+  const auto close_group = [&] {
+    if (current == counts_.size()) return;
+    quartiles[current] = quartiles_of_sorted(counts_[current], [&picked](std::size_t k) { return picked.at(k); });
+    picked.clear();
+  };
+  sort_.merge([&](std::string_view line) {
+    const std::size_t g = hex_number(line.substr(0, kGroupDigits));
+    if (g != current) {
+      close_group();
+      current = g;
+      position = 0;
+    }
+    for (const double p : kQuartileP) {
+      const QuantileAt a = quantile_at(counts_[g], p);
+      if (position == a.lo || position == a.hi) {
+        picked[position] = from_ordered_bits(hex_number(line.substr(kGroupDigits)));
+        break;
+      }
+    }
+    ++position;
+  });
+  close_group();
+  std::vector<IndicatorTable> tables;
+  const std::span<const Indicator> all = indicators();
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    IndicatorTable& t = tables.emplace_back();
+    t.indicator = &all[k];
+    for (std::size_t s = 0; s < spec_.strategies.size(); ++s) t.totals.push_back(quartiles[group(k, s, 0)]);
+    if (!binned(spec_, all[k])) continue;
+    for (std::size_t s = 0; s < spec_.strategies.size(); ++s) {
+      auto& by_x = t.cells.emplace_back();
+      for (std::size_t i = 0; i < table_.x_bins.size(); ++i) {
+        auto& column = by_x.emplace_back();
+        for (std::size_t j = 0; j < table_.y_bins.size(); ++j)
+          column.push_back(quartiles[group(k, s, 1 + i * table_.y_bins.size() + j)]);
+      }
+    }
   }
   return tables;
 }

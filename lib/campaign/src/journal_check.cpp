@@ -25,15 +25,19 @@ void check_metric(double value, const char* column, const std::string& where) {
 
 }  // namespace
 
+JournalCheck::JournalCheck(const CampaignSpec& spec, const executor::Shard& shard,
+                           std::function<std::string(std::size_t index)> first_row)
+    : spec_(spec), shard_(shard), first_row_(std::move(first_row)), seen_(episode_count(spec), false) {}
+
 void JournalCheck::check(const EpisodeRecord& r, const std::string& where) {
   if (!shard_.contains(r.index))
     throw InputError(where + ": episode " + std::to_string(r.index) + " is not of shard " + shard_.text() +
                      " (its episodes are those with index = " + std::to_string(shard_.index) + " mod " +
                      std::to_string(shard_.count) + ")" + std::string(kFix));
-  const auto [first, inserted] = seen_.emplace(r.index, where);
-  if (!inserted)
+  if (seen_.at(r.index))
     throw InputError(where + ": episode " + std::to_string(r.index) + " is journalled twice (first at " +
-                     first->second + "); delete one of the rows, or start over with --force");
+                     first_row_(r.index) + "); delete one of the rows, or start over with --force");
+  seen_[r.index] = true;
   const std::size_t strategy = r.index % spec_.strategies.size();
   if (r.strategy != strategy)
     throw InputError(where + ": column strategy: episode " + std::to_string(r.index) + " is of strategy '" +

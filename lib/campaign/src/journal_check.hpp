@@ -6,8 +6,9 @@
 /// another campaign file); every row must be one this campaign would write.
 
 #include <cstddef>
+#include <functional>
 #include <string>
-#include <unordered_map>
+#include <vector>
 
 #include "dcmstress/campaign/campaign_spec.hpp"
 #include "dcmstress/campaign/episode_record.hpp"
@@ -17,7 +18,10 @@ namespace dcmstress::campaign {
 
 class JournalCheck {
  public:
-  JournalCheck(const CampaignSpec& spec, const executor::Shard& shard) : spec_(spec), shard_(shard) {}
+  /// `first_row` gives "file:line" of the first row of an episode, for the
+  /// message on a second one (a search, so that only a bit per episode is kept).
+  JournalCheck(const CampaignSpec& spec, const executor::Shard& shard,
+               std::function<std::string(std::size_t index)> first_row);
 
   /// Checks the record of the row at `where` ("file:line"): its index is of
   /// the shard and was not seen before, its strategy and parameter columns
@@ -29,7 +33,8 @@ class JournalCheck {
  private:
   const CampaignSpec& spec_;
   executor::Shard shard_;
-  std::unordered_map<std::size_t, std::string> seen_;  ///< index -> where
+  std::function<std::string(std::size_t)> first_row_;
+  std::vector<bool> seen_;  ///< by episode index
 };
 
 }  // namespace dcmstress::campaign

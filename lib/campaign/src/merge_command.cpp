@@ -1,12 +1,16 @@
 #include "dcmstress/campaign/merge_command.hpp"
 
+#include <algorithm>
 #include <map>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "dcmstress/campaign/campaign_output.hpp"
 #include "dcmstress/campaign/campaign_plan.hpp"
 #include "dcmstress/campaign/campaign_toml.hpp"
 #include "dcmstress/campaign/episode_journal.hpp"
+#include "dcmstress/campaign/recovery_table.hpp"
 #include "dcmstress/executor/manifest.hpp"
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/io/text_file.hpp"
@@ -22,6 +26,24 @@ std::string folder_file(const fs::path& file) {
   return io::read_text_file(file);
 }
 
+/// Refuses an episode that two folders hold with different rows. Only the
+/// rows of the episodes in `repeated` are kept (none for disjoint shards).
+void require_same_repeats(const std::vector<fs::path>& journals, const CampaignSpec& spec,
+                          std::vector<std::size_t> repeated) {
+  if (repeated.empty()) return;
+  std::sort(repeated.begin(), repeated.end());
+  std::map<std::size_t, std::string> first_rows;
+  for (const fs::path& journal : journals)
+    read_journal(journal, spec, [&](const EpisodeRecord& r, std::string_view) {
+      if (!std::binary_search(repeated.begin(), repeated.end(), r.index)) return;
+      const std::string row = episodes_csv_row(spec, r);
+      const auto [it, inserted] = first_rows.emplace(r.index, row);
+      if (!inserted && it->second != row)
+        throw InputError(journal.string() + ": episode " + std::to_string(r.index) +
+                         " differs from the same episode in another folder");
+    });
+}
+
 }  // namespace
 
 void merge_command(const std::vector<fs::path>& inputs, const fs::path& out, bool force, std::ostream& report) {
@@ -29,36 +51,35 @@ void merge_command(const std::vector<fs::path>& inputs, const fs::path& out, boo
   CampaignSpec spec = load_campaign_spec(first / "campaign.toml");
   const std::string identity = folder_file(first / "campaign.json");
   spec.base.engine = recorded_engine(first);  // run --engine may have replaced the file's
-  std::map<std::size_t, EpisodeRecord> records;
+  const std::size_t total = episode_count(spec);
+  std::vector<fs::path> journals;
   for (const fs::path& dir : inputs) {
     if (folder_file(dir / "campaign.json") != identity)
       throw InputError(dir.string() + "/campaign.json: not the campaign of " + first.string() + "/campaign.json");
-    for (EpisodeRecord& r : read_journal(dir / "journal.csv", spec)) {
-      const auto [it, inserted] = records.emplace(r.index, r);
-      if (!inserted && episodes_csv_row(spec, it->second) != episodes_csv_row(spec, r))
-        throw InputError(dir.string() + "/journal.csv: episode " + std::to_string(r.index) +
-                         " differs from the same episode in another folder");
-    }
+    journals.push_back(dir / "journal.csv");
   }
-  const std::size_t total = episode_count(spec);
-  if (records.size() != total) {
-    std::size_t missing = 0;
-    while (records.count(missing)) ++missing;
-    throw InputError("the folders hold " + std::to_string(records.size()) + " of the " + std::to_string(total) +
+  // Every row checked, a bit per episode kept; an episode in two folders is compared after.
+  std::vector<bool> held(total, false);
+  std::size_t count = 0;
+  std::vector<std::size_t> repeated;
+  for (const fs::path& journal : journals)
+    read_journal(journal, spec, [&](const EpisodeRecord& r, std::string_view) {
+      if (held[r.index]) repeated.push_back(r.index);
+      if (!held[r.index]) ++count;
+      held[r.index] = true;
+    });
+  require_same_repeats(journals, spec, repeated);
+  if (count != total) {
+    const std::size_t missing = static_cast<std::size_t>(std::find(held.begin(), held.end(), false) - held.begin());
+    throw InputError("the folders hold " + std::to_string(count) + " of the " + std::to_string(total) +
                      " episodes (first missing: " + std::to_string(missing) +
                      "); merge every shard, each run to its end");
   }
   const io::OutputLock lock =
       prepare_output_folder(out, spec, first / "campaign.toml",
                             force ? executor::ExistingResults::Replace : executor::ExistingResults::Refuse);
-  std::vector<EpisodeRecord> all;
-  {
-    EpisodeJournal journal(out / "journal.csv", spec);
-    for (auto& [index, r] : records) {
-      journal.append(episodes_csv_row(spec, r));
-      all.push_back(std::move(r));
-    }
-  }
+  const RecoveryTable table = write_results(out, spec, journals);
+  fs::copy_file(out / "episodes.csv", out / "journal.csv", fs::copy_options::overwrite_existing);
   RunInfo info;
   info.command = "dcmstress merge";
   for (const fs::path& dir : inputs) info.command += " " + dir.string();
@@ -66,8 +87,7 @@ void merge_command(const std::vector<fs::path>& inputs, const fs::path& out, boo
   info.started = info.ended = executor::utc_now();
   info.report.total = info.report.done = total;
   write_manifest(out, spec, info);
-  write_results(out, spec, all);
-  report << results_markdown(spec, all) << "Merged " << inputs.size() << " folders (" << total << " episodes) into "
+  report << recovery_markdown(spec, table) << "Merged " << inputs.size() << " folders (" << total << " episodes) into "
          << out.string() << "\n";
 }
 

@@ -80,6 +80,50 @@ std::vector<PairedComparison> paired_comparisons(const CampaignSpec& spec, const
   return out;
 }
 
+PairedCounter::PairedCounter(const CampaignSpec& spec, const RecoveryTable& table)
+    : spec_(spec), table_(table), current_(spec.strategies.size()) {
+  for (std::size_t b = 1; b < spec.strategies.size(); ++b) {
+    PairedComparison& c = comparisons_.emplace_back();
+    c.b = b;
+    if (!spec.x.result && !spec.y.result)
+      c.cells.assign(table.x_bins.size(), std::vector<stats::PairCounts>(table.y_bins.size()));
+  }
+}
+
+void PairedCounter::add(const EpisodeRecord& record) {
+  const std::size_t strategies = spec_.strategies.size();
+  if (record.index / strategies != case_) {
+    count_case();
+    case_ = record.index / strategies;
+  }
+  current_[record.index % strategies] = record;
+}
+
+void PairedCounter::count_case() {
+  const std::optional<EpisodeRecord>& a = current_[0];
+  for (PairedComparison& c : comparisons_) {
+    const std::optional<EpisodeRecord>& b = current_[c.b];
+    if (!a || !b) continue;
+    if (a->outcome == episode::Outcome::Error || b->outcome == episode::Outcome::Error) {
+      ++c.dropped;
+      continue;
+    }
+    const bool a_ok = a->outcome == episode::Outcome::Recovered, b_ok = b->outcome == episode::Outcome::Recovered;
+    const auto count = [&](stats::PairCounts& k) {
+      ++(a_ok ? (b_ok ? k.both : k.only_a) : (b_ok ? k.only_b : k.neither));
+    };
+    count(c.total);
+    if (c.cells.empty()) continue;
+    if (const auto ij = record_bin(spec_, table_, *a)) count(c.cells[ij->first][ij->second]);
+  }
+  for (std::optional<EpisodeRecord>& r : current_) r.reset();
+}
+
+std::vector<PairedComparison> PairedCounter::finish() {
+  count_case();
+  return std::move(comparisons_);
+}
+
 std::string paired_markdown(const CampaignSpec& spec, const RecoveryTable& table,
                             const std::vector<PairedComparison>& comparisons) {
   if (comparisons.empty()) return {};

@@ -63,26 +63,33 @@ std::optional<std::pair<std::size_t, std::size_t>> record_bin(const CampaignSpec
   return std::nullopt;
 }
 
-RecoveryTable recovery_table(const CampaignSpec& spec, const std::vector<EpisodeRecord>& records) {
+RecoveryTable empty_recovery_table(const CampaignSpec& spec) {
   RecoveryTable table;
   table.x_bins = bins_of(spec, spec.x);
   table.y_bins = bins_of(spec, spec.y);
   table.cells.assign(spec.strategies.size(), std::vector<std::vector<RecoveryCell>>(
                                                  table.x_bins.size(), std::vector<RecoveryCell>(table.y_bins.size())));
   table.totals.assign(spec.strategies.size(), RecoveryCell{});
-  for (const EpisodeRecord& r : records) {
-    const auto ij = record_bin(spec, table, r);
-    for (RecoveryCell* cell :
-         {&table.totals[r.strategy], ij ? &table.cells[r.strategy][ij->first][ij->second] : nullptr}) {
-      if (!cell) continue;
-      if (r.outcome == episode::Outcome::Error) {
-        ++cell->errors;
-        continue;
-      }
-      ++cell->n;
-      if (r.outcome == episode::Outcome::Recovered) ++cell->recovered;
+  return table;
+}
+
+void count_record(const CampaignSpec& spec, RecoveryTable& table, const EpisodeRecord& r) {
+  const auto ij = record_bin(spec, table, r);
+  for (RecoveryCell* cell :
+       {&table.totals[r.strategy], ij ? &table.cells[r.strategy][ij->first][ij->second] : nullptr}) {
+    if (!cell) continue;
+    if (r.outcome == episode::Outcome::Error) {
+      ++cell->errors;
+      continue;
     }
+    ++cell->n;
+    if (r.outcome == episode::Outcome::Recovered) ++cell->recovered;
   }
+}
+
+RecoveryTable recovery_table(const CampaignSpec& spec, const std::vector<EpisodeRecord>& records) {
+  RecoveryTable table = empty_recovery_table(spec);
+  for (const EpisodeRecord& r : records) count_record(spec, table, r);
   return table;
 }
 

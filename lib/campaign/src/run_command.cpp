@@ -10,6 +10,7 @@
 #include "dcmstress/campaign/campaign_runner.hpp"
 #include "dcmstress/campaign/campaign_toml.hpp"
 #include "dcmstress/campaign/episode_journal.hpp"
+#include "dcmstress/campaign/recovery_table.hpp"
 #include "dcmstress/episode/episode_toml.hpp"
 #include "dcmstress/executor/manifest.hpp"
 #include "dcmstress/executor/signal_watcher.hpp"
@@ -77,9 +78,9 @@ class CampaignRun final : public executor::MpiRunSteps {
                                 " episodes in " + (request_.out / "journal.csv").string() +
                                 "; run the same command with --resume to finish");
     }
-    write_results(request_.out, *spec_, journal_->records());
-    report << results_markdown(*spec_, journal_->records()) << "Results in " << request_.out.string() << " ("
-           << counts.total << " episodes, " << counts.ran << " run now)\n";
+    const RecoveryTable table = write_results(request_.out, *spec_, {journal_->file()});
+    report << recovery_markdown(*spec_, table) << "Results in " << request_.out.string() << " (" << counts.total
+           << " episodes, " << counts.ran << " run now)\n";
   }
 
  private:

@@ -15,20 +15,12 @@ Shard parse_shard(const std::string& text, const std::string& where) {
   return Shard{*index, *count};
 }
 
-PendingTasks pending_tasks(std::size_t total, const Shard& shard, std::span<const std::size_t> done,
-                           std::string_view noun) {
-  std::vector<bool> seen(total, false);
+PendingTasks pending_tasks(std::size_t total, const Shard& shard, const std::function<bool(std::size_t)>& done) {
   PendingTasks pending;
-  for (const std::size_t index : done) {
-    if (index >= total || !shard.contains(index))
-      throw InputError("the journal holds " + std::string(noun) + " " + std::to_string(index) +
-                       ", which is not of shard " + shard.text());
-    if (!seen[index]) ++pending.report.done;
-    seen[index] = true;
-  }
   for (std::size_t i = shard.index; i < total; i += shard.count) {
     ++pending.report.total;
-    if (!seen[i]) pending.todo.push_back(i);
+    if (done(i)) ++pending.report.done;
+    else pending.todo.push_back(i);
   }
   return pending;
 }

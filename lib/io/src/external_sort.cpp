@@ -33,10 +33,10 @@ std::filesystem::path ExternalSort::new_run() {
 }
 
 void ExternalSort::add(std::string_view line) {
-  if (!entries_.empty() && arena_.size() + line.size() + (entries_.size() + 1) * sizeof(Entry) > buffer_bytes_)
-    spill();
+  if (!entries_.empty() && arena_.size() + line.size() + (entries_.size() + 1) * sizeof(Entry) > buffer_bytes_) spill();
   if (in_order_ && (runs_.empty() && entries_.empty() ? false : less_(line, last_added_))) in_order_ = false;
   if (in_order_) last_added_.assign(line);
+  if (arena_.capacity() == 0) arena_.reserve(buffer_bytes_);
   entries_.push_back({arena_.size(), line.size()});
   arena_ += line;
 }
@@ -89,12 +89,14 @@ void ExternalSort::merge(const Emit& emit) {
     for (const Entry& e : entries_) emit(line(e));
   } else {
     if (!entries_.empty()) spill();
+    std::string().swap(arena_);  // the merge needs only its read buffers
+    std::vector<Entry>().swap(entries_);
     while (runs_.size() > kMaxFanIn) {  // merge groups of runs in place until one merge is left
       std::vector<std::filesystem::path> merged;
       for (std::size_t first = 0; first < runs_.size(); first += kMaxFanIn) {
-        const std::vector<std::filesystem::path> group(
-            runs_.begin() + static_cast<std::ptrdiff_t>(first),
-            runs_.begin() + static_cast<std::ptrdiff_t>(std::min(runs_.size(), first + kMaxFanIn)));
+        const std::vector<std::filesystem::path> group(runs_.begin() + static_cast<std::ptrdiff_t>(first),
+                                                       runs_.begin() + static_cast<std::ptrdiff_t>(
+                                                                           std::min(runs_.size(), first + kMaxFanIn)));
         merged.push_back(new_file());
         FileWriter out(merged.back(), FileWriter::Mode::Direct);
         merge_runs(group, [&out](std::string_view l) {

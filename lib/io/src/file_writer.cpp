@@ -11,7 +11,9 @@
 namespace dcmstress::io {
 
 FileWriter::FileWriter(std::filesystem::path file, Mode mode)
-    : file_(std::move(file)), written_(mode == Mode::Atomic ? std::filesystem::path(file_.string() + ".part") : file_), mode_(mode) {
+    : file_(std::move(file)),
+      written_(mode == Mode::Atomic ? std::filesystem::path(file_.string() + ".part") : file_),
+      mode_(mode) {
   fd_ = ::open(written_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (mode == Mode::Append ? O_APPEND : O_TRUNC), 0644);
   if (fd_ < 0) throw std::system_error(errno, std::generic_category(), "writing " + file_.string());
   buffer_.reserve(kBuffer);

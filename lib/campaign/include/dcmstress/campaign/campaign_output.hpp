@@ -20,6 +20,7 @@
 
 #include "dcmstress/campaign/campaign_spec.hpp"
 #include "dcmstress/campaign/episode_record.hpp"
+#include "dcmstress/campaign/recovery_table.hpp"
 #include "dcmstress/executor/output_folder.hpp"
 #include "dcmstress/executor/shard.hpp"
 #include "dcmstress/sim/engine_kind.hpp"
@@ -65,11 +66,18 @@ struct RunInfo {
 /// manifest.json.
 void write_manifest(const std::filesystem::path& out, const CampaignSpec& spec, const RunInfo& info);
 
-/// episodes.csv, recovery.csv, summary.json, report.md and the plots, from
-/// the records (any order; each index once).
-void write_results(const std::filesystem::path& out, const CampaignSpec& spec, std::vector<EpisodeRecord> records);
+/// Bytes of lines each external sort of write_results holds in memory.
+inline constexpr std::size_t kResultsSortBuffer = std::size_t{32} << 20;
 
-/// The Markdown tables of report.md (also printed by `dcmstress run`).
-std::string results_markdown(const CampaignSpec& spec, const std::vector<EpisodeRecord>& records);
+/// episodes.csv: the header and the rows of `journals` (journal files of the
+/// campaign, already checked; the same episode may be in several, with the
+/// same row) sorted by index, each episode once, through an external sort in
+/// `out` (io/external_sort.hpp); then, from one pass over those rows,
+/// recovery.csv, indicators.csv, summary.json, report.md and the plots. The
+/// memory this takes does not grow with the episodes (docs/campaigns.md,
+/// "Memory"). Returns the recovery table (recovery_markdown prints it).
+/// @throws dcmstress::InputError if two rows of one episode differ (nothing is written then).
+RecoveryTable write_results(const std::filesystem::path& out, const CampaignSpec& spec,
+                            const std::vector<std::filesystem::path>& journals);
 
 }  // namespace dcmstress::campaign

@@ -29,13 +29,14 @@ using RunObserver = executor::Observer<EpisodeRecord>;
 EpisodeRecord run_campaign_episode(const robot::RobotAssets& robot, const CampaignSpec& spec, std::size_t index,
                                    const std::optional<std::size_t>& inject_failure);
 
-/// The episodes of the shard that are not among the journal's records.
-/// @throws dcmstress::InputError if the journal holds episodes outside the shard.
+/// The episodes of the shard that the journal does not hold (it was opened
+/// for the shard, so it holds none of another).
 executor::PendingTasks pending_episodes(const CampaignSpec& spec, const EpisodeJournal& journal,
                                         const executor::Shard& shard);
 
 /// The journal as the sink of finished episodes' rows: each is appended,
-/// counted in the report and shown to the observer, one at a time (thread-safe).
+/// counted in the report and shown to the observer, one at a time
+/// (thread-safe); nothing of it is kept.
 class JournalSink final : public executor::RowSink {
  public:
   JournalSink(EpisodeJournal& journal, executor::RunReport report, RunObserver* observer)

@@ -3,11 +3,16 @@
 /// The journal of a campaign run (journal.csv in the output folder): the
 /// header of episodes.csv, then one episodes.csv row per finished episode in
 /// completion order (executor/line_journal.hpp: one write(2) a row, a torn
-/// last line dropped on reopening), read back as records.
+/// last line dropped on reopening). It is read through a fixed buffer and
+/// only a bit per episode is kept (which are done), so opening, resuming and
+/// merging take memory that does not grow with the journal.
 
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dcmstress/campaign/campaign_spec.hpp"
@@ -19,7 +24,7 @@ namespace dcmstress::campaign {
 
 class EpisodeJournal {
  public:
-  /// Reads the records already in `file` and checks them (each row's index
+  /// Reads the rows already in `file` and checks them (each row's index
   /// of `shard` and seen once, its parameter columns the campaign's draws for
   /// that index, its metrics finite), then opens it for appending, creating
   /// it with the header if missing; nothing is changed in it before the checks pass.
@@ -27,30 +32,40 @@ class EpisodeJournal {
   ///   another campaign's header or a row that is not one of this campaign's.
   EpisodeJournal(std::filesystem::path file, const CampaignSpec& spec, const executor::Shard& shard = {});
 
-  /// Appends a row written by episodes_csv_row (thread-safe) and keeps its
-  /// record; on disk when this returns.
+  /// Appends a row written by episodes_csv_row (thread-safe) and returns
+  /// its record; on disk when this returns.
   /// @throws dcmstress::InputError if it is not a row of this campaign (nothing is written then).
-  void append(const std::string& row);
+  EpisodeRecord append(const std::string& row);
 
-  /// The records so far, in journal order (not thread-safe against append()).
-  const std::vector<EpisodeRecord>& records() const { return records_; }
+  /// Whether the journal holds episode `index` (not thread-safe against append()).
+  bool done(std::size_t index) const { return done_[index]; }
+  /// Its rows so far (not thread-safe against append()).
+  std::size_t rows() const { return rows_; }
+  const std::filesystem::path& file() const { return journal_.file(); }
 
  private:
+  executor::RowVisitor check_rows(const std::filesystem::path& file, const executor::Shard& shard);
+
   const CampaignSpec& spec_;
-  std::vector<EpisodeRecord> records_;  ///< before journal_: read and checked before it opens the file
+  std::vector<bool> done_;  ///< by index; before journal_: filled as it reads the file
+  std::size_t rows_ = 0;
   executor::LineJournal journal_;
   std::mutex mutex_;
 };
 
+/// Told of each row of a journal with its record.
+using JournalVisitor = std::function<void(const EpisodeRecord& record, std::string_view row)>;
+
+/// Reads the complete rows of a journal file (merge), read-only and through
+/// a fixed buffer, checks them as EpisodeJournal does (any index of the
+/// campaign) and shows each to `visit`.
+/// @throws dcmstress::InputError naming the file and line.
+void read_journal(const std::filesystem::path& file, const CampaignSpec& spec, const JournalVisitor& visit);
+
 /// The records of a journal's text (its complete rows), checked as by
-/// EpisodeJournal for `shard`; `file` names it in messages.
+/// EpisodeJournal for `shard`; `file` names it in messages (the fuzz target's way in).
 /// @throws dcmstress::InputError naming the file and line.
 std::vector<EpisodeRecord> parse_journal(const std::string& text, const std::filesystem::path& file,
                                          const CampaignSpec& spec, const executor::Shard& shard);
-
-/// The records of a journal file (merge): every complete row, read-only,
-/// checked as by EpisodeJournal (any index of the campaign).
-/// @throws dcmstress::InputError naming the file and line.
-std::vector<EpisodeRecord> read_journal(const std::filesystem::path& file, const CampaignSpec& spec);
 
 }  // namespace dcmstress::campaign

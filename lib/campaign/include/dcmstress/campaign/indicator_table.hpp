@@ -8,6 +8,7 @@
 /// (h - floor h)(x[h + 1] - x[h]) at h = (n - 1) p, x sorted, 0-based.
 
 #include <cstddef>
+#include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "dcmstress/campaign/campaign_spec.hpp"
 #include "dcmstress/campaign/episode_record.hpp"
 #include "dcmstress/campaign/recovery_table.hpp"
+#include "dcmstress/io/external_sort.hpp"
 
 namespace dcmstress::campaign {
 
@@ -40,6 +42,34 @@ struct IndicatorTable {
 /// campaign's [table] names.
 std::vector<IndicatorTable> indicator_tables(const CampaignSpec& spec, const RecoveryTable& table,
                                              std::span<const EpisodeRecord> records);
+
+/// The same tables in memory that does not grow with the episodes: every
+/// value goes, as a short line (group, order-preserving bits of the value),
+/// through an external sort (io/external_sort.hpp) in `folder`, and the
+/// quartiles are read off each group's sorted values, whose counts are kept.
+/// The quartiles equal those of `quartiles` on the same values (for zeros of
+/// both signs in one group, -0 sorts before 0 here, and std::sort keeps no order).
+class IndicatorTablesBuilder {
+ public:
+  /// `spec` and `table` (its bins) must outlive the builder; values are
+  /// sorted in at most `buffer_bytes` of memory.
+  IndicatorTablesBuilder(const CampaignSpec& spec, const RecoveryTable& table, std::filesystem::path folder,
+                         std::size_t buffer_bytes);
+  /// A record's values (any order; an `error` one adds none).
+  void add(const EpisodeRecord& record);
+  /// The tables, as indicator_tables gives them for the records added.
+  std::vector<IndicatorTable> finish();
+
+ private:
+  std::size_t group(std::size_t indicator, std::size_t strategy, std::size_t cell) const;
+  void add_value(std::size_t group, double value);
+
+  const CampaignSpec& spec_;
+  const RecoveryTable& table_;
+  std::size_t cells_;                ///< per strategy and indicator: the total, then x bins x y bins
+  std::vector<std::size_t> counts_;  ///< values per group
+  io::ExternalSort sort_;
+};
 
 /// indicators.csv: indicator, strategy, x and y bins (low, high; empty for the
 /// strategy's total), n, q1, median, q3.

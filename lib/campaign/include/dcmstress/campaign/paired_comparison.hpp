@@ -10,6 +10,7 @@
 /// which differs between the two episodes of a pair) only the totals are given.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,27 @@ struct PairedComparison {
 /// One comparison per strategy after the first (none with one strategy), from the records (any order).
 std::vector<PairedComparison> paired_comparisons(const CampaignSpec& spec, const RecoveryTable& table,
                                                  const std::vector<EpisodeRecord>& records);
+
+/// The same comparisons counted from records in index order (episodes.csv's),
+/// one case at a time: a case's episodes are adjacent, so only its records are kept.
+class PairedCounter {
+ public:
+  /// `spec` and `table` (its bins) must outlive the counter.
+  PairedCounter(const CampaignSpec& spec, const RecoveryTable& table);
+  /// The next record, of a larger index than the one before.
+  void add(const EpisodeRecord& record);
+  /// The comparisons, as paired_comparisons gives them for the records added.
+  std::vector<PairedComparison> finish();
+
+ private:
+  void count_case();
+
+  const CampaignSpec& spec_;
+  const RecoveryTable& table_;
+  std::vector<PairedComparison> comparisons_;
+  std::size_t case_ = 0;
+  std::vector<std::optional<EpisodeRecord>> current_;  ///< the case's records, by strategy
+};
 
 /// report.md's section: one table per comparison (bins with pairs, then all).
 std::string paired_markdown(const CampaignSpec& spec, const RecoveryTable& table,

@@ -48,6 +48,11 @@ std::optional<std::pair<std::size_t, std::size_t>> record_bin(const CampaignSpec
 /// A bin as report.md names it: "all", a value, or "[low, high)" ("]" for the last).
 std::string bin_text(const Bin& bin, bool last);
 
+/// The table of a campaign with every count 0: its bins and cells.
+RecoveryTable empty_recovery_table(const CampaignSpec& spec);
+/// Counts a record in its strategy's total and bin.
+void count_record(const CampaignSpec& spec, RecoveryTable& table, const EpisodeRecord& record);
+
 /// The table of a campaign's records (any order).
 RecoveryTable recovery_table(const CampaignSpec& spec, const std::vector<EpisodeRecord>& records);
 

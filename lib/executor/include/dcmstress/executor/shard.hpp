@@ -4,9 +4,8 @@
 /// to do given the tasks its journal already holds.
 
 #include <cstddef>
-#include <span>
+#include <functional>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace dcmstress::executor {
@@ -39,10 +38,8 @@ struct PendingTasks {
   std::vector<std::size_t> todo;
 };
 
-/// The tasks of the shard of `total` that are not in `done` (a task may be
-/// there more than once); `noun` names a task in messages ("episode").
-/// @throws dcmstress::InputError if `done` holds a task outside the shard.
-PendingTasks pending_tasks(std::size_t total, const Shard& shard, std::span<const std::size_t> done,
-                           std::string_view noun);
+/// The tasks of the shard of `total` for which `done` is false (a predicate
+/// over the task index, such as a journal's bitmap of finished tasks).
+PendingTasks pending_tasks(std::size_t total, const Shard& shard, const std::function<bool(std::size_t)>& done);
 
 }  // namespace dcmstress::executor

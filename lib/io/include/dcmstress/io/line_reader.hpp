@@ -22,8 +22,7 @@ class LineReader {
   /// Opens `file` to read its first `length` bytes (kAll: all of it), whose
   /// lines may have at most `max_line_length` characters.
   /// @throws dcmstress::InputError naming the file and the system's reason if it cannot be opened.
-  explicit LineReader(const std::filesystem::path& file, std::size_t length = kAll,
-                      std::size_t max_line_length = kAll);
+  explicit LineReader(const std::filesystem::path& file, std::size_t length = kAll, std::size_t max_line_length = kAll);
   ~LineReader();
   LineReader(const LineReader&) = delete;
   LineReader& operator=(const LineReader&) = delete;
