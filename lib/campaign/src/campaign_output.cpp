@@ -21,6 +21,7 @@
 #include "dcmstress/io/external_sort.hpp"
 #include "dcmstress/io/file_writer.hpp"
 #include "dcmstress/io/input_limits.hpp"
+#include "dcmstress/io/line_reader.hpp"
 #include "dcmstress/io/svg_heat_map.hpp"
 #include "dcmstress/io/text_file.hpp"
 #include "dcmstress/sim/engine_kind.hpp"
@@ -184,17 +185,20 @@ void write_manifest(const fs::path& out, const CampaignSpec& spec, const RunInfo
   io::write_file_atomically(out / "manifest.json", j.dump(2) + "\n");
 }
 
-RecoveryTable write_results(const fs::path& out, const CampaignSpec& spec, const std::vector<fs::path>& journals) {
+RecoveryTable write_results(const fs::path& out, const CampaignSpec& spec, const std::vector<fs::path>& journals,
+                            std::size_t sort_buffer) {
   const std::string header = episodes_csv_header(spec);
-  io::ExternalSort rows(out, ".episodes-sort-", kResultsSortBuffer,
+  io::ExternalSort rows(out, ".episodes-sort-", sort_buffer,
                         [](std::string_view a, std::string_view b) { return row_index(a) < row_index(b); });
+  // Checked journals: only their lines are bounded here, a journal of any size is sorted.
+  const io::InputLimits lines{io::LineReader::kAll, io::kJournalLimits.max_line_length};
   for (const fs::path& journal : journals)
-    executor::scan_journal(journal, header, "the header is not this campaign's", io::kJournalLimits,
+    executor::scan_journal(journal, header, "the header is not this campaign's", lines,
                            [&rows](std::string_view row, std::size_t) { rows.add(row); });
 
   RecoveryTable table = empty_recovery_table(spec);
   PairedCounter pairs(spec, table);
-  IndicatorTablesBuilder indicator_values(spec, table, out, kResultsSortBuffer);
+  IndicatorTablesBuilder indicator_values(spec, table, out, sort_buffer);
   std::size_t episodes = 0;
   io::FileWriter csv(out / "episodes.csv", io::FileWriter::Mode::Atomic);
   csv.write(header);

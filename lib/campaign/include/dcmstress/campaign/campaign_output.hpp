@@ -75,9 +75,11 @@ inline constexpr std::size_t kResultsSortBuffer = std::size_t{32} << 20;
 /// `out` (io/external_sort.hpp); then, from one pass over those rows,
 /// recovery.csv, indicators.csv, summary.json, report.md and the plots. The
 /// memory this takes does not grow with the episodes (docs/campaigns.md,
-/// "Memory"). Returns the recovery table (recovery_markdown prints it).
+/// "Memory"), with `sort_buffer` bytes per sort. Returns the recovery table
+/// (recovery_markdown prints it).
 /// @throws dcmstress::InputError if two rows of one episode differ (nothing is written then).
 RecoveryTable write_results(const std::filesystem::path& out, const CampaignSpec& spec,
-                            const std::vector<std::filesystem::path>& journals);
+                            const std::vector<std::filesystem::path>& journals,
+                            std::size_t sort_buffer = kResultsSortBuffer);
 
 }  // namespace dcmstress::campaign
