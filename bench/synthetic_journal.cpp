@@ -38,8 +38,8 @@ episode::EpisodeResult fake_result(std::size_t index) {
   episode::EpisodeResult r;
   const double u = random.uniform();
   const bool recovered = u < (index % 2 ? 0.7 : 0.4);
-  r.outcome = index % 97 == 5 ? episode::Outcome::Error
-                              : (recovered ? episode::Outcome::Recovered : episode::Outcome::Fell);
+  r.outcome =
+      index % 97 == 5 ? episode::Outcome::Error : (recovered ? episode::Outcome::Recovered : episode::Outcome::Fell);
   r.reason = r.outcome == episode::Outcome::Error ? "synthetic error" : (recovered ? "walk_completed" : "pelvis_low");
   if (r.outcome == episode::Outcome::Fell) r.fall_time = random.uniform(2.8, 4.0);
   r.end_time = r.fall_time.value_or(6.8);
@@ -74,8 +74,9 @@ int main(int argc, char** argv) {
     const std::size_t total = campaign::episode_count(spec);
     for (std::size_t block = 0; block < total; block += kBlock)  // not in index order, as a real journal
       for (std::size_t k = std::min(total, block + kBlock); k-- > block;)
-        out << campaign::episodes_csv_row(
-            spec, campaign::make_record(k, k % strategies, campaign::case_values(spec, k / strategies), fake_result(k)));
+        out << campaign::episodes_csv_row(spec, campaign::make_record(k, k % strategies,
+                                                                      campaign::case_values(spec, k / strategies),
+                                                                      fake_result(k)));
     out.close();
     if (!out) throw std::runtime_error("writing " + (folder / "journal.csv").string());
   } catch (const std::exception& e) {
