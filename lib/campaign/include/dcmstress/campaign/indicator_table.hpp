@@ -39,7 +39,8 @@ struct IndicatorTable {
 };
 
 /// One table per indicator (indicators() order); per bin for those the
-/// campaign's [table] names.
+/// campaign's [table] names; every value in memory: the reference the tests
+/// check IndicatorTablesBuilder, which write_results uses, against.
 std::vector<IndicatorTable> indicator_tables(const CampaignSpec& spec, const RecoveryTable& table,
                                              std::span<const EpisodeRecord> records);
 

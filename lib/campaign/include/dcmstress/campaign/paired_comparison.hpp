@@ -31,7 +31,9 @@ struct PairedComparison {
   std::size_t dropped = 0;  ///< pairs with an `error` episode
 };
 
-/// One comparison per strategy after the first (none with one strategy), from the records (any order).
+/// One comparison per strategy after the first (none with one strategy), from
+/// the records (any order), all in memory: the reference the tests check
+/// PairedCounter, which write_results uses, against.
 std::vector<PairedComparison> paired_comparisons(const CampaignSpec& spec, const RecoveryTable& table,
                                                  const std::vector<EpisodeRecord>& records);
 

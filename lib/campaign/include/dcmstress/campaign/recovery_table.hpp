@@ -53,7 +53,8 @@ RecoveryTable empty_recovery_table(const CampaignSpec& spec);
 /// Counts a record in its strategy's total and bin.
 void count_record(const CampaignSpec& spec, RecoveryTable& table, const EpisodeRecord& record);
 
-/// The table of a campaign's records (any order).
+/// The table of a campaign's records (any order), all in memory (the tests'
+/// reference; write_results counts row by row with count_record).
 RecoveryTable recovery_table(const CampaignSpec& spec, const std::vector<EpisodeRecord>& records);
 
 /// recovery.csv: strategy, x and y bins (low, high), n, recovered, fell, error, rate, ci_low, ci_high.
