@@ -17,3 +17,6 @@ target_include_directories(bench_engines PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim
 target_compile_definitions(bench_engines PRIVATE DCMSTRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dcmstress_bench(bench_fork SOURCES bench_fork.cpp LIBS dcmstress::episode dcmstress::executor dcmstress::test_toro)
 target_compile_definitions(bench_fork PRIVATE DCMSTRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A complete synthetic journal of a campaign (bench/journal-rss.sh), no simulation.
+add_executable(synthetic_journal synthetic_journal.cpp)
+target_link_libraries(synthetic_journal PRIVATE dcmstress::campaign)

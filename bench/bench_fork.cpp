@@ -21,7 +21,7 @@ namespace {
 
 using namespace dcmstress;
 
-constexpr long kTrunkSteps = 2000;   // 0.5 s standing and 1.5 s of walk
+constexpr long kTrunkSteps = 2000;  // 0.5 s standing and 1.5 s of walk
 constexpr long kMemberSteps = 200;  // simulated after the branch
 constexpr int kRepetitions = 5;
 
