@@ -9,6 +9,7 @@
 #include <string>
 
 #include "../input_error_message.hpp"
+#include "dcmstress/episode/engine_support.hpp"
 #include "dcmstress/episode/episode_toml.hpp"
 
 using Catch::Matchers::Contains;
@@ -178,4 +179,59 @@ TEST_CASE("fractional counts are refused, not truncated: gait.steps = 2.7, push.
              Catch::Matchers::Contains(":2: gait.steps: expected a whole number, got 2.7"));
   CHECK_THAT(input_error_message([] { parse("[push]\nstep = 1.9\ndirection_deg = 0\nimpulse = 5\n"); }),
              Catch::Matchers::Contains(":2: push.step: expected a whole number, got 1.9"));
+}
+
+TEST_CASE("the world tables: defaults, every key, ranges and integers", "[episode_toml]") {
+  const EpisodeSpec d = parse("");
+  CHECK(d.world_is_default());
+  CHECK(d.seed == 1);
+  const EpisodeSpec s =
+      parse("seed = 42\n[ground]\nfriction = 0.3\nstep_height = -0.02\nstep_footstep = 5\nroughness = 0.01\n"
+            "roughness_cell = 0.1\nstiffness = 1e6\ndamping = 2e3\n[obstacle]\nheight = 0.04\nfootstep = 6\n"
+            "position = 0.3\ndepth = 0.03\nwidth = 0.2\n[model]\nmass_scale = 1.1\npayload_mass = 15\n"
+            "payload_point = [0.1, 0, 0.2]\n[sensing]\njoint_position_noise = 0.01\njoint_velocity_noise = 0.1\n"
+            "base_noise = 0.02\nbase_rate_noise = 0.2\nbase_velocity_noise = 0.05\nlatency = 0.02\n");
+  CHECK(s.seed == 42);
+  CHECK(s.ground.friction == 0.3);
+  CHECK(s.ground.step_height == -0.02);
+  CHECK(s.ground.step_footstep == 5);
+  CHECK(s.ground.roughness == 0.01);
+  CHECK(s.ground.roughness_cell == 0.1);
+  CHECK(s.ground.stiffness == 1e6);
+  CHECK(s.ground.damping == 2e3);
+  CHECK(s.obstacle == Obstacle{0.04, 6, 0.3, 0.03, 0.2});
+  CHECK(s.model.mass_scale == 1.1);
+  CHECK(s.model.payload_mass == 15.0);
+  CHECK(s.model.payload_point == Eigen::Vector3d(0.1, 0.0, 0.2));
+  CHECK(s.sensing == Sensing{0.01, 0.1, 0.02, 0.2, 0.05, 0.02});
+  CHECK_FALSE(s.world_is_default());
+  // A table holding only defaults is today's world.
+  CHECK(parse("[model]\nmass_scale = 1\n[sensing]\nlatency = 0\n").world_is_default());
+
+  CHECK_THAT(error_of("[ground]\nfriction = -0.1\n"), Contains("e.toml:2: ground.friction"));
+  CHECK_THAT(error_of("[ground]\nstep_footstep = 4.5\n"), Contains("e.toml:2: ground.step_footstep"));
+  CHECK_THAT(error_of("[ground]\nstep_footstep = 1\n"), Contains("e.toml:2: ground.step_footstep"));
+  CHECK_THAT(error_of("[ground]\nroughness_cell = 0.02\n"), Contains("e.toml:2: ground.roughness_cell"));
+  CHECK_THAT(error_of("[obstacle]\ndepth = 0\n"), Contains("e.toml:2: obstacle.depth"));
+  CHECK_THAT(error_of("[model]\npayload_point = [0, 0, 3]\n"), Contains("e.toml:2: model.payload_point"));
+  CHECK_THAT(error_of("[sensing]\nlatency = 0.2\n"), Contains("e.toml:2: sensing.latency"));
+  CHECK_THAT(error_of("[sensing]\nbase_noise = -1\n"), Contains("e.toml:2: sensing.base_noise"));
+  CHECK_THAT(error_of("[sensing]\nlatncy = 0.01\n"),
+             Contains("e.toml:2: sensing.latncy: unknown key (did you mean 'latency'?"));
+  CHECK_THAT(error_of("seed = -1\n"), Contains("e.toml:1: seed"));
+  CHECK_THAT(error_of("seed = 1.5\n"), Contains("e.toml:1: seed"));
+}
+
+TEST_CASE("the lip engine refuses every non-default world key, naming it", "[episode_toml]") {
+  const auto refusal = [](const std::string& text) {
+    const EpisodeSpec s = parse("engine = \"lip\"\n" + text);
+    return input_error_message([&] { check_engine_support(s, "e.toml"); });
+  };
+  CHECK_NOTHROW(check_engine_support(parse("engine = \"lip\"\n[model]\nmass_scale = 1\n"), "e.toml"));
+  CHECK_THAT(refusal("[ground]\nfriction = 0.5\n"),
+             Contains("e.toml: ground.friction: the lip engine cannot represent it: its feet are points"));
+  CHECK_THAT(refusal("[obstacle]\nheight = 0.04\n"), Contains("obstacle.height: the lip engine"));
+  CHECK_THAT(refusal("[model]\npayload_mass = 5\n"), Contains("model.payload_mass: the lip engine"));
+  CHECK_THAT(refusal("[sensing]\nlatency = 0.01\n"), Contains("sensing.latency: the lip engine"));
+  CHECK_THAT(refusal("[sensing]\nlatency = 0.01\n"), Contains("(allowed: the default"));
 }

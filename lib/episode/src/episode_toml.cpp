@@ -1,5 +1,7 @@
 #include "dcmstress/episode/episode_toml.hpp"
 
+#include <cstdint>
+
 #include "dcmstress/episode/episode_tables.hpp"
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/io/strict_toml_table.hpp"
@@ -10,6 +12,9 @@ namespace dcmstress::episode {
 using io::StrictTomlTable;
 
 namespace {
+
+/// The largest seed: 2^53 - 1, the largest whole number a TOML float holds exactly.
+constexpr double kMaxSeed = 9007199254740991.0;
 
 /// Timing, direction, magnitude and duration of a perturbation.
 Perturbation read_perturbation(StrictTomlTable& t, bool single_support_only) {
@@ -47,7 +52,7 @@ EpisodeSpec parse_episode_spec(const std::string& toml_text, const std::filesyst
   const toml::table document = io::parse_toml(toml_text, file);
   StrictTomlTable root(document, file, "",
                        {"robot", "engine", "strategy", "stumble_recovery", "stand_time", "gait", "push",
-                        "swing_disturbance", "termination"});
+                        "swing_disturbance", "termination", "ground", "obstacle", "model", "sensing", "seed"});
   EpisodeSpec spec;
   if (root.has("robot")) spec.robot = root.string("robot");
   if (root.has("engine")) spec.engine = parse_engine(root.string("engine"), root.where("engine"));
@@ -80,6 +85,8 @@ EpisodeSpec parse_episode_spec(const std::string& toml_text, const std::filesyst
     spec.swing_disturbance = d;
   }
   if (root.has("termination")) read_termination(root.table("termination", kTerminationKeys), spec.termination);
+  read_world(root, spec);
+  if (root.has("seed")) spec.seed = static_cast<std::uint64_t>(root.whole_number("seed", 0.0, kMaxSeed, "(integer)"));
   return spec;
 }
 

@@ -5,6 +5,7 @@
 /// episode_toml.hpp reads it from a file, the campaign engine samples it.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -68,6 +69,52 @@ struct Termination {
   bool operator==(const Termination&) const = default;
 };
 
+/// The ground the robot walks on, unseen by the controller (its plan stays flat, rigid, z = 0).
+struct Ground {
+  std::optional<double> friction;   ///< 1, the soles' coefficient on the ground; default: the robot's
+                                    ///< foot x ground coefficients
+  double step_height = 0.0;         ///< m, a step up (> 0) or down (< 0) under footstep step_footstep; 0: none
+  std::size_t step_footstep = 4;    ///< the first footstep on the new level (0, 1: the initial feet)
+  double roughness = 0.0;           ///< m, standard deviation of the ground's heights; 0: flat
+  double roughness_cell = 0.05;     ///< m, vertex spacing of the rough ground
+  std::optional<double> stiffness;  ///< N/m per sole; default: rigid
+  std::optional<double> damping;    ///< N s/m per sole; default: 0.01 s x stiffness
+  bool is_default() const { return *this == Ground{}; }
+  bool operator==(const Ground&) const = default;
+};
+
+/// A box across the swing path of the foot landing on `footstep`, unseen by the controller.
+struct Obstacle {
+  double height = 0.0;       ///< m above the ground; 0: none
+  std::size_t footstep = 4;  ///< the footstep whose swing it lies across
+  double position = 0.5;     ///< its centre along the swing path, 0 at lift-off, 1 at the footstep
+  double depth = 0.02;       ///< m, along the path
+  double width = 0.15;       ///< m, across the path
+  bool is_default() const { return *this == Obstacle{}; }
+  bool operator==(const Obstacle&) const = default;
+};
+
+/// How the simulated robot differs from the controller's model.
+struct ModelError {
+  double mass_scale = 1.0;                                  ///< 1, every link's mass and inertia times this
+  double payload_mass = 0.0;                                ///< kg, a point mass fixed to the torso link
+  Eigen::Vector3d payload_point = Eigen::Vector3d::Zero();  ///< m, the payload in the torso link frame
+  bool is_default() const { return *this == ModelError{}; }
+  bool operator==(const ModelError&) const = default;
+};
+
+/// What the controller measures: the true state `latency` old plus white noise (standard deviations).
+struct Sensing {
+  double joint_position_noise = 0.0;  ///< rad
+  double joint_velocity_noise = 0.0;  ///< rad/s
+  double base_noise = 0.0;            ///< rad, of the base orientation
+  double base_rate_noise = 0.0;       ///< rad/s, of the base angular velocity
+  double base_velocity_noise = 0.0;   ///< m/s, of the base linear velocity
+  double latency = 0.0;               ///< s, a whole number of control ticks
+  bool is_default() const { return *this == Sensing{}; }
+  bool operator==(const Sensing&) const = default;
+};
+
 struct EpisodeSpec {
   std::filesystem::path robot = "robots/toro";
   sim::EngineKind engine = sim::EngineKind::kBullet;  ///< what simulates the episode
@@ -83,6 +130,15 @@ struct EpisodeSpec {
   std::optional<Push> push;
   std::optional<SwingDisturbance> swing_disturbance;
   Termination termination;
+  Ground ground;
+  Obstacle obstacle;
+  ModelError model;
+  Sensing sensing;
+  std::uint64_t seed = 1;  ///< of the rough ground's heights and the sensing noise
+  /// Whether ground, obstacle, model and sensing are all at their defaults (today's world).
+  bool world_is_default() const {
+    return ground.is_default() && obstacle.is_default() && model.is_default() && sensing.is_default();
+  }
   bool operator==(const EpisodeSpec&) const = default;
 };
 
