@@ -31,3 +31,7 @@ target_include_directories(test_episode_episode_meter PRIVATE ${PROJECT_SOURCE_D
 dcmstress_test(test_episode_body_meter SOURCES test_body_meter.cpp
   LIBS dcmstress::episode dcmstress::test_toro dcmstress::test_allocation_counter LABELS unit)
 target_include_directories(test_episode_body_meter PRIVATE ${PROJECT_SOURCE_DIR}/lib/episode/src)
+# The world of an episode from its plan (no simulation): private to lib/episode.
+dcmstress_test(test_episode_world_builder SOURCES test_world_builder.cpp
+  LIBS dcmstress::episode dcmstress::test_toro LABELS unit)
+target_include_directories(test_episode_world_builder PRIVATE ${PROJECT_SOURCE_DIR}/lib/episode/src)

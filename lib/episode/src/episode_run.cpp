@@ -13,6 +13,7 @@
 #include "dcmstress/sim/simulator.hpp"
 #include "episode_meter.hpp"
 #include "episode_rules.hpp"
+#include "world_builder.hpp"
 
 namespace dcmstress::episode {
 namespace {
@@ -68,7 +69,7 @@ struct Built {
         plan(valid_plan(robot, prefix, timing)),
         timeline(episode_timeline(prefix, plan.size())),
         sim_config(sim_config_of(robot, prefix)),
-        sim(*robot.urdf, sim_config),
+        sim(*robot.urdf, sim_config, world_of(robot, prefix, plan), body_error_of(robot, prefix)),
         controller(robot.model, controller_config_of(robot, prefix), plan, robot.q_nominal),
         meter(prefix, timeline),
         body(robot) {
@@ -79,12 +80,6 @@ struct Built {
                                       const dcm::Timing& timing) {
     dcm::validate(timing);
     return episode_plan(robot, spec);
-  }
-
-  static sim::SimConfig sim_config_of(const robot::RobotAssets& robot, const EpisodeSpec& spec) {
-    sim::SimConfig config = robot.config.sim;
-    config.engine = spec.engine;
-    return config;
   }
 
   static control::ControllerConfig controller_config_of(const robot::RobotAssets& robot, const EpisodeSpec& spec) {
