@@ -7,6 +7,7 @@ add_library(dcmstress_episode STATIC
   src/body_meter.cpp
   src/episode_command.cpp
   src/episode_meter.cpp
+  src/foot_meter.cpp
   src/episode_output.cpp
   src/episode_recorder.cpp
   src/episode_result.cpp

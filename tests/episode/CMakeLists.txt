@@ -1,6 +1,6 @@
 # Tests of lib/episode.
 dcmstress_test(test_episode_footstep_csv SOURCES test_footstep_csv.cpp LIBS dcmstress::episode)
-foreach(unit walking push stumble concurrency run)
+foreach(unit walking push stumble concurrency run world)
   dcmstress_test(test_episode_${unit} SOURCES test_episode_${unit}.cpp LIBS dcmstress::episode dcmstress::test_toro LABELS sim)
 endforeach()
 # Units that run no episode (label unit).

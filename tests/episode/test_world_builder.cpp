@@ -82,7 +82,10 @@ TEST_CASE("a step the plan has no room for is refused, naming the footsteps", "[
   EpisodeSpec spec;
   spec.ground.step_height = 0.03;
   spec.ground.step_footstep = 2;
-  CHECK_THAT(error_of(spec), Contains("ground.step_footstep: footstep 2: the stride from footstep 0 to 2 is 0.15 m along the walk, too short for an edge between them (allowed: at least 0.21 m"));
+  CHECK_THAT(
+      error_of(spec),
+      Contains(
+          "ground.step_footstep: footstep 2: the stride from footstep 0 to 2 is 0.15 m along the walk, too short for an edge between them (allowed: at least 0.21 m"));
   const std::size_t n = episode_plan(toro(), spec).size();
   spec.ground.step_footstep = n - 1;
   CHECK_THAT(error_of(spec), Contains("ground.step_footstep: footstep " + std::to_string(n - 1) +

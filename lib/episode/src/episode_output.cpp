@@ -13,6 +13,40 @@ namespace {
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+/// The world tables of a spec and its seed, every key (the defaults included).
+nlohmann::json world_json(const EpisodeSpec& spec) {
+  const auto optional = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
+  const Ground& g = spec.ground;
+  const Obstacle& o = spec.obstacle;
+  const Sensing& n = spec.sensing;
+  return {{"seed", spec.seed},
+          {"ground",
+           {{"friction", optional(g.friction)},
+            {"step_height", g.step_height},
+            {"step_footstep", g.step_footstep},
+            {"roughness", g.roughness},
+            {"roughness_cell", g.roughness_cell},
+            {"stiffness", optional(g.stiffness)},
+            {"damping", optional(g.damping)}}},
+          {"obstacle",
+           {{"height", o.height},
+            {"footstep", o.footstep},
+            {"position", o.position},
+            {"depth", o.depth},
+            {"width", o.width}}},
+          {"model",
+           {{"mass_scale", spec.model.mass_scale},
+            {"payload_mass", spec.model.payload_mass},
+            {"payload_point", vec(spec.model.payload_point)}}},
+          {"sensing",
+           {{"joint_position_noise", n.joint_position_noise},
+            {"joint_velocity_noise", n.joint_velocity_noise},
+            {"base_noise", n.base_noise},
+            {"base_rate_noise", n.base_rate_noise},
+            {"base_velocity_noise", n.base_velocity_noise},
+            {"latency", n.latency}}}};
+}
+
 }  // namespace
 
 nlohmann::json summary_json(const EpisodeSpec& spec, const EpisodeResult& r) {
@@ -33,6 +67,11 @@ nlohmann::json summary_json(const EpisodeSpec& spec, const EpisodeResult& r) {
       {"max_step_adjustment", r.max_step_adjustment},    {"peak_torque_fraction", optional(in.peak_torque_fraction)},
       {"joint_work", optional(in.joint_work)},           {"max_torso_tilt", optional(in.max_torso_tilt)},
       {"min_cop_margin", optional(in.min_cop_margin)}};
+  if (!spec.world_is_default()) {
+    j["indicators"]["max_foot_slip"] = optional(in.max_foot_slip);
+    j["indicators"]["touchdown_advance"] = optional(in.touchdown_advance);
+    j["world"] = world_json(spec);
+  }
   j["touchdown_errors"] = nlohmann::json::array();
   j["touchdowns"] = nlohmann::json::array();
   for (const TouchdownRecord& td : r.touchdowns) {

@@ -35,9 +35,9 @@ Judgement judgement(const EpisodeSpec& spec, const EpisodeTimeline& timeline, do
 }
 
 std::optional<double> swing_touchdown_error_x(const EpisodeSpec& spec, const EpisodeResult& result) {
-  if (!spec.swing_disturbance) return std::nullopt;
-  // The foot swinging in the single support of step i lands on footstep i + 1.
-  const std::size_t landed = spec.swing_disturbance->force.at.step + 1;
+  const std::optional<std::size_t> perturbed = perturbed_footstep(spec);
+  if (!perturbed) return std::nullopt;
+  const std::size_t landed = *perturbed;
   std::optional<double> error;
   for (const TouchdownRecord& td : result.touchdowns) {
     if (td.footstep != landed) continue;
@@ -45,6 +45,13 @@ std::optional<double> swing_touchdown_error_x(const EpisodeSpec& spec, const Epi
     error = heading.dot((td.p_W_landed - td.p_W_target).head<2>());
   }
   return error;
+}
+
+std::optional<std::size_t> perturbed_footstep(const EpisodeSpec& spec) noexcept {
+  if (spec.swing_disturbance) return spec.swing_disturbance->force.at.step + 1;
+  if (spec.obstacle.height != 0.0) return spec.obstacle.footstep;
+  if (spec.ground.step_height != 0.0) return spec.ground.step_footstep;
+  return std::nullopt;
 }
 
 void record_fall(const sim::Fall& fall, EpisodeResult& result) {

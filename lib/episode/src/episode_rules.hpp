@@ -39,9 +39,15 @@ struct Judgement {
 /// last_perturbation_end < 0: no perturbation.
 Judgement judgement(const EpisodeSpec& spec, const EpisodeTimeline& timeline, double last_perturbation_end);
 
-/// m, with a swing disturbance: the landing error of the disturbed foot along
-/// its target's heading (EpisodeResult::swing_touchdown_error_x).
+/// m, with a swing disturbance, an obstacle or a step: the landing error of the
+/// foot landing on perturbed_footstep() along its target's heading
+/// (EpisodeResult::swing_touchdown_error_x).
 std::optional<double> swing_touchdown_error_x(const EpisodeSpec& spec, const EpisodeResult& result);
+
+/// The footstep a perturbation of the swing lands on: the swing disturbance's
+/// (the single support of step i lands on footstep i + 1), else the obstacle's,
+/// else the first footstep on a step's new level; none without any.
+std::optional<std::size_t> perturbed_footstep(const EpisodeSpec& spec) noexcept;
 
 /// The result of an episode that ended in `fall`: outcome fell, the reason
 /// (with the touching link, if any), fall and end time.

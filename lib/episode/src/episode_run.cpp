@@ -13,6 +13,7 @@
 #include "dcmstress/sim/simulator.hpp"
 #include "episode_meter.hpp"
 #include "episode_rules.hpp"
+#include "foot_meter.hpp"
 #include "world_builder.hpp"
 
 namespace dcmstress::episode {
@@ -72,7 +73,9 @@ struct Built {
         sim(*robot.urdf, sim_config, world_of(robot, prefix, plan), body_error_of(robot, prefix)),
         controller(robot.model, controller_config_of(robot, prefix), plan, robot.q_nominal),
         meter(prefix, timeline),
-        body(robot) {
+        body(robot),
+        feet(kLoadedWeightFraction * robot.model.total_mass() * -robot.config.sim.gravity_W.z(),
+             controller_config_of(robot, prefix).contact.touchdown_force, plan.size()) {
     sim.reset(robot.q_nominal, Eigen::VectorXd::Zero(robot.model.nv()));
   }
 
@@ -96,6 +99,7 @@ struct Built {
   control::WalkingController controller;
   EpisodeMeter meter;
   BodyMeter body;
+  FootMeter feet;
 };
 
 struct EpisodeRun::State {
@@ -137,6 +141,8 @@ struct EpisodeRun::State {
           break;
         }
         b.body.tick(log, state, tau, b.sim_config.dt);
+        if (!prefix.world_is_default())
+          b.feet.tick(t, b.controller.pipeline_output().phase, b.plan, log.p_W_sole, state);
         b.sim.set_joint_torques(tau);
         b.sim.step();
         ++steps;
@@ -248,6 +254,11 @@ EpisodeResult EpisodeRun::finish() {
   b.meter.finish(s.result);
   b.body.finish(s.result);
   s.result.swing_touchdown_error_x = swing_touchdown_error_x(*s.member, s.result);
+  if (!s.member->world_is_default()) {
+    s.result.indicators.max_foot_slip = b.feet.max_slip();
+    if (const auto k = perturbed_footstep(*s.member))
+      s.result.indicators.touchdown_advance = touchdown_advance(s.result, *k, b.feet.t_contact(*k));
+  }
   return std::move(s.result);
 }
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <iomanip>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -96,8 +96,8 @@ StepEdges step_edges(const robot::RobotAssets& robot, const EpisodeSpec& spec, c
     const bool own = stride_k < least;
     throw InputError(where + ": the stride from footstep " + std::to_string(own ? k - 2 : k - 1) + " to " +
                      std::to_string(own ? k : k + 1) + " is " + text(own ? stride_k : stride_other) +
-                     " m along the walk, too short for an edge between them (allowed: at least " +
-                     text(least) + " m, a sole and twice " + text(kEdgeClearance) + " m)");
+                     " m along the walk, too short for an edge between them (allowed: at least " + text(least) +
+                     " m, a sole and twice " + text(kEdgeClearance) + " m)");
   }
   return e;
 }
@@ -152,7 +152,8 @@ void add_obstacle(sim::World& world, const robot::RobotAssets& robot, const Epis
                      " (allowed: at least " + text(kObstacleClearance) + " m: a narrower obstacle)");
   const double ground = step ? step->level(centre) : 0.0;
   sim::WorldBox box;
-  box.X_W_box.linear() = Eigen::AngleAxisd(std::atan2(along.y(), along.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  box.X_W_box.linear() =
+      Eigen::AngleAxisd(std::atan2(along.y(), along.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   box.X_W_box.translation() = Eigen::Vector3d(centre.x(), centre.y(), ground + 0.5 * (o.height - kObstacleFooting));
   box.half_size = 0.5 * Eigen::Vector3d(o.depth, o.width, o.height + kObstacleFooting);
   box.obstacle = true;
@@ -165,8 +166,7 @@ bool near_sole(const Eigen::Vector2d& p, const dcm::Footstep& f, const SoleSize&
   return std::abs(local.x()) <= 0.5 * sole.length + margin && std::abs(local.y()) <= 0.5 * sole.width + margin;
 }
 
-sim::HeightField rough_ground(const robot::RobotAssets& robot, const EpisodeSpec& spec,
-                              const dcm::FootstepPlan& plan) {
+sim::HeightField rough_ground(const robot::RobotAssets& robot, const EpisodeSpec& spec, const dcm::FootstepPlan& plan) {
   const double cell = spec.ground.roughness_cell;
   Eigen::Vector2d lo = xy(plan[0]);
   Eigen::Vector2d hi = lo;
@@ -192,8 +192,9 @@ sim::HeightField rough_ground(const robot::RobotAssets& robot, const EpisodeSpec
   const SoleSize sole = sole_size(robot);
   for (long j = 0; j < ny; ++j) {
     for (long i = 0; i < nx; ++i) {
-      const Eigen::Vector2d p = field.p_W_center + cell * Eigen::Vector2d(static_cast<double>(i) - 0.5 * static_cast<double>(nx - 1),
-                                                                         static_cast<double>(j) - 0.5 * static_cast<double>(ny - 1));
+      const Eigen::Vector2d p =
+          field.p_W_center + cell * Eigen::Vector2d(static_cast<double>(i) - 0.5 * static_cast<double>(nx - 1),
+                                                    static_cast<double>(j) - 0.5 * static_cast<double>(ny - 1));
       double& h = field.heights[static_cast<std::size_t>(j * nx + i)];
       if (near_sole(p, plan[0], sole, cell) || near_sole(p, plan[1], sole, cell)) h = 0.0;
       h = static_cast<double>(static_cast<float>(h));

@@ -73,6 +73,14 @@ struct Indicators {
   /// the sole polygons in contact; < 0: outside); none if the feet never
   /// bore the load for it.
   std::optional<double> min_cop_margin;
+  /// m, only with a non-default [ground], [obstacle], [model] or [sensing]:
+  /// the largest xy travel of a sole since its normal force passed
+  /// kLoadedWeightFraction of the weight, while it stayed above.
+  std::optional<double> max_foot_slip;
+  /// s, only with a non-default world table and a disturbed footstep (as for
+  /// swing_touchdown_error_x): its scheduled touchdown minus the first tick its
+  /// foot bore the controller's touchdown force (> 0: early).
+  std::optional<double> touchdown_advance;
 };
 
 struct EpisodeResult {
@@ -86,9 +94,11 @@ struct EpisodeResult {
   double rms_dcm_error = 0.0;        ///< m, RMS of the same over the walk
   double max_step_adjustment = 0.0;  ///< m, max |dp| after clamping
   std::vector<TouchdownRecord> touchdowns;
-  /// m, with a swing-foot disturbance: where the disturbed foot landed minus
-  /// where it was sent, along the target's heading (< 0: short); none without
-  /// a disturbance or when the robot fell before that touchdown.
+  /// m, with a swing-foot disturbance, an obstacle or a step: where the foot
+  /// landing on the disturbed footstep (the disturbance's, else the obstacle's,
+  /// else the step's) landed minus where it was sent, along the target's
+  /// heading (< 0: short); none without any or when the robot fell before that
+  /// touchdown.
   std::optional<double> swing_touchdown_error_x;
   Indicators indicators;
 };
