@@ -20,6 +20,7 @@ add_library(dcmstress_episode STATIC
   src/episode_run.cpp
   src/run_episode.cpp
   src/run_reduced_episode.cpp
+  src/sensor_model.cpp
   src/standing_trial.cpp
   src/world_builder.cpp
 )

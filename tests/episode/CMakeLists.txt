@@ -35,3 +35,7 @@ target_include_directories(test_episode_body_meter PRIVATE ${PROJECT_SOURCE_DIR}
 dcmstress_test(test_episode_world_builder SOURCES test_world_builder.cpp
   LIBS dcmstress::episode dcmstress::test_toro LABELS unit)
 target_include_directories(test_episode_world_builder PRIVATE ${PROJECT_SOURCE_DIR}/lib/episode/src)
+# What the controller measures ([sensing]): private to lib/episode.
+dcmstress_test(test_episode_sensor_model SOURCES test_sensor_model.cpp
+  LIBS dcmstress::episode dcmstress::test_allocation_counter LABELS unit)
+target_include_directories(test_episode_sensor_model PRIVATE ${PROJECT_SOURCE_DIR}/lib/episode/src)

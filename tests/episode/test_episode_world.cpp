@@ -8,7 +8,8 @@
 // alone, so that no footstep adjustment hides the effect, but for the
 // obstacle: with the ankle strategy TORO falls 12 ms before that footstep's
 // scheduled touchdown, so no landing is recorded; the stepping strategy
-// keeps it up until the landing.
+// keeps it up until the landing. A sensing latency fells TORO under a push it
+// survives without one.
 
 #include <catch2/catch.hpp>
 
@@ -41,8 +42,8 @@ TEST_CASE("friction 0.1 makes a loaded sole slide, 0.9 holds it", "[episode][wor
   const episode::EpisodeResult slip = run(spec);
   REQUIRE(grip.indicators.max_foot_slip);
   REQUIRE(slip.indicators.max_foot_slip);
-  INFO("0.9: " << grip.reason << ", slip " << *grip.indicators.max_foot_slip << " m; 0.1: " << slip.reason
-               << ", slip " << *slip.indicators.max_foot_slip << " m");
+  INFO("0.9: " << grip.reason << ", slip " << *grip.indicators.max_foot_slip << " m; 0.1: " << slip.reason << ", slip "
+               << *slip.indicators.max_foot_slip << " m");
   CHECK(grip.outcome == Outcome::Recovered);
   CHECK(*grip.indicators.max_foot_slip < 0.002);
   CHECK(*slip.indicators.max_foot_slip > 0.02);
@@ -80,4 +81,27 @@ TEST_CASE("a 4 cm obstacle across the swing to footstep 4 trips the foot", "[epi
   REQUIRE(r.swing_touchdown_error_x);
   INFO(r.reason << ": error x " << *r.swing_touchdown_error_x << " m");
   CHECK(std::abs(*r.swing_touchdown_error_x) >= 0.05);
+}
+
+TEST_CASE("sensing latency: the 18 N s backward push TORO survives at 0 ms fells it at 10 and 20 ms",
+          "[episode][world][sim]") {
+  const auto pushed = [](double latency, double impulse) {
+    episode::EpisodeSpec spec;
+    spec.strategy.stepping = control::Stepping::Off;
+    spec.sensing.latency = latency;
+    if (impulse > 0.0) {
+      episode::Push push;
+      push.force.at = {3, dcm::Support::Single, 0.05};
+      push.force.direction_deg = 180.0;
+      push.force.impulse = impulse;
+      spec.push = push;
+    }
+    return run(spec);
+  };
+  CHECK(pushed(0.0, 18.0).outcome == Outcome::Recovered);
+  // 10 ms: the walk alone is kept, the push is not.
+  CHECK(pushed(0.01, 0.0).outcome == Outcome::Recovered);
+  CHECK(pushed(0.01, 18.0).outcome == Outcome::Fell);
+  // 20 ms: it falls to the push (and, measured, already without it: pelvis_low at 3.71 s).
+  CHECK(pushed(0.02, 18.0).outcome == Outcome::Fell);
 }

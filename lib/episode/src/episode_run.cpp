@@ -14,6 +14,7 @@
 #include "episode_meter.hpp"
 #include "episode_rules.hpp"
 #include "foot_meter.hpp"
+#include "sensor_model.hpp"
 #include "world_builder.hpp"
 
 namespace dcmstress::episode {
@@ -77,6 +78,7 @@ struct Built {
         feet(kLoadedWeightFraction * robot.model.total_mass() * -robot.config.sim.gravity_W.z(),
              controller_config_of(robot, prefix).contact.touchdown_force, plan.size()) {
     sim.reset(robot.q_nominal, Eigen::VectorXd::Zero(robot.model.nv()));
+    sensors.emplace(prefix.sensing, prefix.seed, 0, sim_config.dt, sim.sense());
   }
 
   static dcm::FootstepPlan valid_plan(const robot::RobotAssets& robot, const EpisodeSpec& spec,
@@ -100,6 +102,7 @@ struct Built {
   EpisodeMeter meter;
   BodyMeter body;
   FootMeter feet;
+  std::optional<SensorModel> sensors;  ///< what the controller measures, from the standing state on
 };
 
 struct EpisodeRun::State {
@@ -118,9 +121,10 @@ struct EpisodeRun::State {
     try {
       while (!ended && steps < until) {
         const sim::RobotState state = b.sim.sense();
+        const sim::RobotState& seen = b.sensors->active() ? b.sensors->observe(state) : state;
         const double t = state.t;
         const Eigen::VectorXd& tau =
-            b.controller.tick(t - prefix.stand_time, state.q, state.v, {state.feet[0].f_W.z(), state.feet[1].f_W.z()});
+            b.controller.tick(t - prefix.stand_time, seen.q, seen.v, {seen.feet[0].f_W.z(), seen.feet[1].f_W.z()});
         const control::TickLog& log = b.controller.log();
         if (!tau.allFinite() || !state.q.allFinite() || !state.v.allFinite()) {
           result.outcome = Outcome::Error;
