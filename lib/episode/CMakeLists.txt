@@ -7,6 +7,7 @@ add_library(dcmstress_episode STATIC
   src/body_meter.cpp
   src/episode_command.cpp
   src/episode_meter.cpp
+  src/foot_meter.cpp
   src/episode_output.cpp
   src/episode_recorder.cpp
   src/episode_result.cpp
@@ -19,7 +20,9 @@ add_library(dcmstress_episode STATIC
   src/episode_run.cpp
   src/run_episode.cpp
   src/run_reduced_episode.cpp
+  src/sensor_model.cpp
   src/standing_trial.cpp
+  src/world_builder.cpp
 )
 add_library(dcmstress::episode ALIAS dcmstress_episode)
 target_include_directories(dcmstress_episode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

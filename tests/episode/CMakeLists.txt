@@ -1,6 +1,6 @@
 # Tests of lib/episode.
 dcmstress_test(test_episode_footstep_csv SOURCES test_footstep_csv.cpp LIBS dcmstress::episode)
-foreach(unit walking push stumble concurrency run)
+foreach(unit walking push stumble concurrency run world)
   dcmstress_test(test_episode_${unit} SOURCES test_episode_${unit}.cpp LIBS dcmstress::episode dcmstress::test_toro LABELS sim)
 endforeach()
 # Units that run no episode (label unit).
@@ -31,3 +31,11 @@ target_include_directories(test_episode_episode_meter PRIVATE ${PROJECT_SOURCE_D
 dcmstress_test(test_episode_body_meter SOURCES test_body_meter.cpp
   LIBS dcmstress::episode dcmstress::test_toro dcmstress::test_allocation_counter LABELS unit)
 target_include_directories(test_episode_body_meter PRIVATE ${PROJECT_SOURCE_DIR}/lib/episode/src)
+# The world of an episode from its plan (no simulation): private to lib/episode.
+dcmstress_test(test_episode_world_builder SOURCES test_world_builder.cpp
+  LIBS dcmstress::episode dcmstress::test_toro LABELS unit)
+target_include_directories(test_episode_world_builder PRIVATE ${PROJECT_SOURCE_DIR}/lib/episode/src)
+# What the controller measures ([sensing]): private to lib/episode.
+dcmstress_test(test_episode_sensor_model SOURCES test_sensor_model.cpp
+  LIBS dcmstress::episode dcmstress::test_allocation_counter LABELS unit)
+target_include_directories(test_episode_sensor_model PRIVATE ${PROJECT_SOURCE_DIR}/lib/episode/src)

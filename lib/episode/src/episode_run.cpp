@@ -13,6 +13,9 @@
 #include "dcmstress/sim/simulator.hpp"
 #include "episode_meter.hpp"
 #include "episode_rules.hpp"
+#include "foot_meter.hpp"
+#include "sensor_model.hpp"
+#include "world_builder.hpp"
 
 namespace dcmstress::episode {
 namespace {
@@ -68,23 +71,20 @@ struct Built {
         plan(valid_plan(robot, prefix, timing)),
         timeline(episode_timeline(prefix, plan.size())),
         sim_config(sim_config_of(robot, prefix)),
-        sim(*robot.urdf, sim_config),
+        sim(*robot.urdf, sim_config, world_of(robot, prefix, plan), body_error_of(robot, prefix)),
         controller(robot.model, controller_config_of(robot, prefix), plan, robot.q_nominal),
         meter(prefix, timeline),
-        body(robot) {
+        body(robot),
+        feet(kLoadedWeightFraction * robot.model.total_mass() * -robot.config.sim.gravity_W.z(),
+             controller_config_of(robot, prefix).contact.touchdown_force, plan.size()) {
     sim.reset(robot.q_nominal, Eigen::VectorXd::Zero(robot.model.nv()));
+    sensors.emplace(prefix.sensing, prefix.seed, 0, sim_config.dt, sim.sense());
   }
 
   static dcm::FootstepPlan valid_plan(const robot::RobotAssets& robot, const EpisodeSpec& spec,
                                       const dcm::Timing& timing) {
     dcm::validate(timing);
     return episode_plan(robot, spec);
-  }
-
-  static sim::SimConfig sim_config_of(const robot::RobotAssets& robot, const EpisodeSpec& spec) {
-    sim::SimConfig config = robot.config.sim;
-    config.engine = spec.engine;
-    return config;
   }
 
   static control::ControllerConfig controller_config_of(const robot::RobotAssets& robot, const EpisodeSpec& spec) {
@@ -101,6 +101,8 @@ struct Built {
   control::WalkingController controller;
   EpisodeMeter meter;
   BodyMeter body;
+  FootMeter feet;
+  std::optional<SensorModel> sensors;  ///< what the controller measures, from the standing state on
 };
 
 struct EpisodeRun::State {
@@ -119,9 +121,10 @@ struct EpisodeRun::State {
     try {
       while (!ended && steps < until) {
         const sim::RobotState state = b.sim.sense();
+        const sim::RobotState& seen = b.sensors->active() ? b.sensors->observe(state) : state;
         const double t = state.t;
         const Eigen::VectorXd& tau =
-            b.controller.tick(t - prefix.stand_time, state.q, state.v, {state.feet[0].f_W.z(), state.feet[1].f_W.z()});
+            b.controller.tick(t - prefix.stand_time, seen.q, seen.v, {seen.feet[0].f_W.z(), seen.feet[1].f_W.z()});
         const control::TickLog& log = b.controller.log();
         if (!tau.allFinite() || !state.q.allFinite() || !state.v.allFinite()) {
           result.outcome = Outcome::Error;
@@ -142,6 +145,8 @@ struct EpisodeRun::State {
           break;
         }
         b.body.tick(log, state, tau, b.sim_config.dt);
+        if (!prefix.world_is_default())
+          b.feet.tick(t, b.controller.pipeline_output().phase, b.plan, log.p_W_sole, state);
         b.sim.set_joint_torques(tau);
         b.sim.step();
         ++steps;
@@ -253,6 +258,11 @@ EpisodeResult EpisodeRun::finish() {
   b.meter.finish(s.result);
   b.body.finish(s.result);
   s.result.swing_touchdown_error_x = swing_touchdown_error_x(*s.member, s.result);
+  if (!s.member->world_is_default()) {
+    s.result.indicators.max_foot_slip = b.feet.max_slip();
+    if (const auto k = perturbed_footstep(*s.member))
+      s.result.indicators.touchdown_advance = touchdown_advance(s.result, *k, b.feet.t_contact(*k));
+  }
   return std::move(s.result);
 }
 
