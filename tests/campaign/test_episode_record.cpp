@@ -118,7 +118,7 @@ TEST_CASE("a record written and read back is the same record", "[episode_record]
   recovered.reason = "walk_completed";
   recovered.fall_time.reset();
   recovered.swing_touchdown_error_x = -0.0875;
-  recovered.indicators = {0.45, 2, 1.0, 791.5, 0.39, -8.8e-05};
+  recovered.indicators = {0.45, 2, 1.0, 791.5, 0.39, -8.8e-05, std::nullopt, std::nullopt};
   const std::string line = line_of(recovered);
   CHECK_THAT(line, Contains(",ankle,bullet,3,SS,") && Contains(",recovered,walk_completed,,3.25,"));
   CHECK(line.ends_with(",-0.0875,0.45,2,1,791.5,0.39,-8.8e-05"));
@@ -188,7 +188,7 @@ TEST_CASE("make_record copies the result and takes the largest touchdown error",
   far.p_W_landed = Eigen::Vector3d(1.03, 0.96, 0.5);  // 0.05 m in xy; z does not count
   result.touchdowns = {near, far};
   result.swing_touchdown_error_x = -0.04;
-  result.indicators = {0.3, 2, 0.97, 512.5, 0.12, 0.004};
+  result.indicators = {0.3, 2, 0.97, 512.5, 0.12, 0.004, std::nullopt, std::nullopt};
   const EpisodeRecord r = make_record(5, 1, {2, 0, 0.05, 90, 20, 0.1}, result);
   CHECK(r.index == 5);
   CHECK(r.strategy == 1);
@@ -301,7 +301,7 @@ TEST_CASE("the indicators are named, found by name and read from a record", "[ep
                                           "peak_torque_fraction", "joint_work", "max_torso_tilt", "min_cop_margin"});
   CHECK_FALSE(find_indicator("work"));
   EpisodeRecord r = fallen();
-  r.indicators = {std::nullopt, 3, 0.5, 42.0, 0.25, -0.01};
+  r.indicators = {std::nullopt, 3, 0.5, 42.0, 0.25, -0.01, std::nullopt, std::nullopt};
   CHECK(find_indicator("max_step_adjustment")->value(r) == 5e-324);
   CHECK_FALSE(find_indicator("time_to_recover")->value(r));
   CHECK(find_indicator("recovery_steps")->value(r) == 3.0);

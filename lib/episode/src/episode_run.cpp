@@ -177,23 +177,24 @@ struct EpisodeRun::State {
   }
 
   /// The member's forces, in run_episode's order of checks.
-  void add_perturbations(const EpisodeSpec& member) {
+  void add_perturbations(const EpisodeSpec& perturbed) {
     Built& b = *built;
-    if (member.push) {
-      check_perturbation(member.push->force, "push");
+    if (perturbed.push) {
+      check_perturbation(perturbed.push->force, "push");
       const double t0 = b.timeline.push->first;
-      b.sim.add_link_force(sim::LinkForce::from_impulse(
-          member.push->link, member.push->force.point,
-          impulse_W(member.push->force, b.plan, b.timing, t0 - member.stand_time), t0, member.push->force.duration));
+      b.sim.add_link_force(
+          sim::LinkForce::from_impulse(perturbed.push->link, perturbed.push->force.point,
+                                       impulse_W(perturbed.push->force, b.plan, b.timing, t0 - perturbed.stand_time),
+                                       t0, perturbed.push->force.duration));
     }
-    if (member.swing_disturbance) {
-      const SwingDisturbance& d = *member.swing_disturbance;
+    if (perturbed.swing_disturbance) {
+      const SwingDisturbance& d = *perturbed.swing_disturbance;
       check_perturbation(d.force, "swing_disturbance");
       const double t0 = b.timeline.disturbance->first;
       const bool left = b.plan[d.force.at.step + 1].side == dcm::Side::Left;
       const robot::FootConfig& foot = left ? robot.config.feet.left : robot.config.feet.right;
       b.sim.add_link_force(sim::LinkForce::from_impulse(foot.link, d.at_sole ? foot.sole_offset : d.force.point,
-                                                        impulse_W(d.force, b.plan, b.timing, t0 - member.stand_time),
+                                                        impulse_W(d.force, b.plan, b.timing, t0 - perturbed.stand_time),
                                                         t0, d.force.duration));
     }
   }
