@@ -54,6 +54,18 @@ std::optional<std::size_t> perturbed_footstep(const EpisodeSpec& spec) noexcept 
   return std::nullopt;
 }
 
+TickRecord tick_record(double t, const control::TickLog& log, const sim::RobotState& state,
+                       const EpisodeTimeline& timeline) {
+  TickRecord record;
+  record.t = t;
+  record.control = &log;
+  record.state = &state;
+  record.push_active = timeline.push && t >= timeline.push->first && t < timeline.push->second;
+  record.disturbance_active =
+      timeline.disturbance && t >= timeline.disturbance->first && t < timeline.disturbance->second;
+  return record;
+}
+
 void record_fall(const sim::Fall& fall, EpisodeResult& result) {
   result.outcome = Outcome::Fell;
   result.reason = std::string(sim::to_string(fall.reason));

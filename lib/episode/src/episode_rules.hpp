@@ -13,6 +13,7 @@
 #include "dcmstress/episode/episode_result.hpp"
 #include "dcmstress/episode/episode_spec.hpp"
 #include "dcmstress/episode/episode_timeline.hpp"
+#include "dcmstress/episode/run_episode.hpp"
 #include "dcmstress/robot/robot_assets.hpp"
 #include "dcmstress/sim/fall.hpp"
 
@@ -48,6 +49,10 @@ std::optional<double> swing_touchdown_error_x(const EpisodeSpec& spec, const Epi
 /// (the single support of step i lands on footstep i + 1), else the obstacle's,
 /// else the first footstep on a step's new level; none without any.
 std::optional<std::size_t> perturbed_footstep(const EpisodeSpec& spec) noexcept;
+
+/// What an observer is told of the tick at episode time t.
+TickRecord tick_record(double t, const control::TickLog& log, const sim::RobotState& state,
+                       const EpisodeTimeline& timeline);
 
 /// The result of an episode that ended in `fall`: outcome fell, the reason
 /// (with the touching link, if any), fall and end time.

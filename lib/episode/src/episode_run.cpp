@@ -135,7 +135,7 @@ struct EpisodeRun::State {
         }
         b.meter.tick(t, log.xi_W, log.xi_W_ref, log.xi_W_plan, log.dp, b.controller.pipeline_output().touchdown,
                      result);
-        if (observer) observe(t, log, state);
+        if (observer) observer->on_tick(tick_record(t, log, state, b.timeline));
         if (t >= judge_t) {
           const bool settled = b.meter.settled(t);
           result.outcome = settled ? Outcome::Recovered : Outcome::Fell;
@@ -162,18 +162,6 @@ struct EpisodeRun::State {
       result.end_time = b.sim.time();
       ended = true;
     }
-  }
-
-  void observe(double t, const control::TickLog& log, const sim::RobotState& state) const {
-    const EpisodeTimeline& timeline = built->timeline;
-    TickRecord record;
-    record.t = t;
-    record.control = &log;
-    record.state = &state;
-    record.push_active = timeline.push && t >= timeline.push->first && t < timeline.push->second;
-    record.disturbance_active =
-        timeline.disturbance && t >= timeline.disturbance->first && t < timeline.disturbance->second;
-    observer->on_tick(record);
   }
 
   /// The member's forces, in run_episode's order of checks.

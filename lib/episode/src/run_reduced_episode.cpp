@@ -180,14 +180,7 @@ EpisodeResult run_reduced_episode(const robot::RobotAssets& robot, const Episode
         state.t = t;
         foot_forces(world, state.feet);
         for (std::size_t i = 0; i < 2; ++i) log.f_W_foot[i] = state.feet[i].f_W;
-        TickRecord record;
-        record.t = t;
-        record.control = &log;
-        record.state = &state;
-        record.push_active = timeline.push && t >= timeline.push->first && t < timeline.push->second;
-        record.disturbance_active =
-            timeline.disturbance && t >= timeline.disturbance->first && t < timeline.disturbance->second;
-        observer->on_tick(record);
+        observer->on_tick(tick_record(t, log, state, timeline));
       }
       if (t >= judge.t) {
         const bool settled = meter.settled(t);
