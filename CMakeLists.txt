@@ -57,6 +57,7 @@ include(cmake/dcmstress_helpers.cmake)
 # Layers, in dependency order; each lib's CMakeLists states what it may link.
 add_subdirectory(lib/common)
 add_subdirectory(lib/dcm)
+add_subdirectory(lib/qp)
 add_subdirectory(lib/model)
 add_subdirectory(lib/mesh)
 add_subdirectory(lib/sim)

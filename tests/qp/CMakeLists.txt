@@ -1,0 +1,6 @@
+add_library(dcmstress_test_qp_reference STATIC reference_qp.cpp random_problems.cpp)
+target_link_libraries(dcmstress_test_qp_reference PUBLIC dcmstress::qp)
+dcmstress_test(test_qp_solver SOURCES test_solver.cpp LIBS dcmstress_test_qp_reference)
+dcmstress_test(test_qp_random SOURCES test_random_problems.cpp LIBS dcmstress_test_qp_reference)
+dcmstress_test(test_qp_allocation SOURCES test_allocation.cpp
+  LIBS dcmstress_test_qp_reference dcmstress::test_allocation_counter)
