@@ -6,6 +6,7 @@ add_library(dcmstress_control
   src/strategy.cpp
   src/swing_trajectory.cpp
   src/walking_controller.cpp
+  src/task_accelerations.cpp
   src/whole_body_controller.cpp
   src/wrench_distribution.cpp
 )

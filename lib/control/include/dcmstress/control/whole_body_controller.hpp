@@ -5,12 +5,8 @@
 /// distribution (docs/controller.md, "The whole-body controller").
 ///
 /// Each tick, with vdot = [a_W_base; alpha_W_base; qdd] (layout of v):
-///  1. task accelerations: the joints off the legs follow a posture PD, the
-///     torso's angular acceleration an orientation PD, every stance sole
-///     stays still (J vdot + Jdot v = 0) and the swing sole follows its
-///     reference (J vdot + Jdot v = a_ref + K_p e + K_d edot). Each leg then
-///     has 6 joints for 6 sole equations, so vdot = u + B a_b is affine in
-///     the base acceleration a_b.
+///  1. task accelerations (task_accelerations.hpp): vdot = u + B a_b, and
+///     the torso's orientation PD fixes alpha_W_base.
 ///  2. the base rows of M vdot + h must equal the desired total contact
 ///     force F (DCM law): this fixes a_W_base; the same rows then give the
 ///     moment the contacts must supply, the swing leg's reaction included.
@@ -30,30 +26,13 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "dcmstress/control/contact_schedule.hpp"
 #include "dcmstress/control/controller_config.hpp"
-#include "dcmstress/control/swing_trajectory.hpp"
+#include "dcmstress/control/task_accelerations.hpp"
 #include "dcmstress/control/wrench_distribution.hpp"
 #include "dcmstress/model/data.hpp"
 #include "dcmstress/model/model.hpp"
 
 namespace dcmstress::control {
-
-/// What the whole-body controller is asked to do in one tick.
-struct WholeBodyTask {
-  Eigen::Vector3d F_W = Eigen::Vector3d::Zero();  ///< N, desired total contact force on the robot
-  double heading = 0.0;                           ///< rad, desired torso yaw
-  ContactState contacts;
-  SwingReference swing;  ///< for the foot whose swing_task is set
-};
-
-/// The measured frames the controller uses, from one model update.
-struct MeasuredFrames {
-  std::array<Eigen::Isometry3d, 2> X_W_sole{Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
-  std::array<model::Vector6d, 2> V_W_sole{model::Vector6d::Zero(), model::Vector6d::Zero()};
-  Eigen::Isometry3d X_W_torso = Eigen::Isometry3d::Identity();
-  model::Vector6d V_W_torso = model::Vector6d::Zero();
-};
 
 class WholeBodyController {
  public:
@@ -63,7 +42,7 @@ class WholeBodyController {
   WholeBodyController(const model::Model& model, const ControllerConfig& config, const Eigen::VectorXd& q_posture);
 
   /// Reads the frames from data (after model::update).
-  void measure(const model::Data& data, MeasuredFrames& frames) const;
+  void measure(const model::Data& data, MeasuredFrames& frames) const { tasks_.measure(data, frames); }
 
   /// Joint torques (n) for the task; data must hold model::update,
   /// model::mass_matrix and model::nonlinear_effects at (q, v).
@@ -79,35 +58,16 @@ class WholeBodyController {
   const Eigen::VectorXd& expected_acceleration() const noexcept { return vdot_; }
 
  private:
-  static constexpr int kLegJoints = 6;
-  using LegMatrix = Eigen::Matrix<double, kLegJoints, 6>;
-
-  model::Vector6d sole_acceleration(const model::Data& data, int foot, const MeasuredFrames& frames,
-                                    const WholeBodyTask& task) const;
-  void solve_legs(const model::Data& data, const MeasuredFrames& frames, const WholeBodyTask& task);
-
   const model::Model& model_;
-  Gains gains_;
+  TaskAccelerations tasks_;
   WrenchDistributionConfig wrench_config_;
   std::array<dcm::ConvexPolygon, 2> foot_polygons_;
-  std::array<model::FrameId, 2> sole_;
-  model::FrameId torso_;
-  Eigen::VectorXd q_posture_;
-  Eigen::VectorXd posture_mask_;           ///< 1 for joints off the legs, 0 on a leg (size n)
-  std::array<int, 2> leg_first_{0, 0};     ///< first joint index of each leg (contiguous)
-  Eigen::VectorXd effort_limit_;           ///< N m (size n)
-  std::array<Eigen::MatrixXd, 2> J_sole_;  ///< 6 x (6 + n) workspaces, J_W_sole
-  Eigen::MatrixXd J_torso_;                ///< 6 x (6 + n) workspace
-  Eigen::VectorXd u_;                      ///< vdot at a_b = 0 (size 6 + n)
-  Eigen::MatrixXd B_;                      ///< d vdot / d a_b ((6 + n) x 6)
-  model::Matrix6d MB_;                     ///< base rows of M times B
-  Eigen::VectorXd vdot_;                   ///< (size 6 + n)
-  Eigen::VectorXd tau_full_;               ///< M vdot + h (size 6 + n)
-  Eigen::VectorXd tau_;                    ///< N m (size n)
+  Eigen::VectorXd effort_limit_;  ///< N m (size n)
+  model::Matrix6d MB_;            ///< base rows of M times B
+  Eigen::VectorXd vdot_;          ///< (size 6 + n)
+  Eigen::VectorXd tau_full_;      ///< M vdot + h (size 6 + n)
+  Eigen::VectorXd tau_;           ///< N m (size n)
   WrenchDistribution wrenches_;
 };
-
-/// Rotation vector (axis * angle, world frame) from R to R_des: R_des = exp([e]x) R.
-Eigen::Vector3d orientation_error(const Eigen::Matrix3d& R_des, const Eigen::Matrix3d& R) noexcept;
 
 }  // namespace dcmstress::control
