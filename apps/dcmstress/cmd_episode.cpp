@@ -28,7 +28,7 @@ struct PerturbationFlags {
 struct EpisodeOptions {
   std::string file;
   std::string out;
-  std::optional<std::string> robot, engine, strategy;
+  std::optional<std::string> robot, engine, controller, strategy;
   bool no_stumble = false;
   std::optional<int> steps;
   std::optional<double> step_length, step_lateral, step_width, turn_deg, t_ss, t_ds, stand_time, settle_time;
@@ -71,6 +71,12 @@ episode::EpisodeSpec build_spec(const EpisodeOptions& o) {
       throw InputError("--strategy: '" + *o.strategy +
                        "' is not a strategy (allowed: ankle, ankle+stepping, ankle+stepping-ss)");
     spec.strategy.stepping = *stepping;
+  }
+  if (o.controller) {
+    spec.controller = control::whole_body_kind_from_name(*o.controller);
+    if (!spec.controller)
+      throw InputError("--controller: '" + *o.controller +
+                       "' is not a whole-body controller (allowed: inverse-dynamics, qp)");
   }
   if (o.no_stumble) spec.strategy.stumble_recovery = false;
   if (o.steps) spec.gait.steps = *o.steps;
@@ -117,6 +123,9 @@ void add_episode_command(CLI::App& app) {
   cmd->add_option("--engine", options->engine, engine_help());
   cmd->add_option("--strategy", options->strategy,
                   "ankle | ankle+stepping | ankle+stepping-ss (default ankle+stepping)");
+  cmd->add_option("--controller", options->controller,
+                  "whole-body controller: inverse-dynamics | qp (default: the robot.toml's [controller] kind, "
+                  "else inverse-dynamics)");
   cmd->add_flag("--no-stumble", options->no_stumble, "turn stumble recovery (VRP adaptation, section V) off");
   cmd->add_option("--steps", options->steps, "advancing steps before the closing step (default 10)");
   cmd->add_option("--step-length", options->step_length, "m per step along the heading (< 0: backward; default 0.15)");

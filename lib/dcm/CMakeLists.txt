@@ -2,6 +2,7 @@
 add_library(dcmstress_dcm STATIC
   src/ankle_set.cpp
   src/convex_polygon.cpp
+  src/dcm_integrator.cpp
   src/footstep_plan.cpp
   src/footstep_sensitivity.cpp
   src/phase.cpp

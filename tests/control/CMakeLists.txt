@@ -8,3 +8,6 @@ dcmstress_test(test_control_reference_pipeline SOURCES test_reference_pipeline.c
 dcmstress_test(test_control_contact_schedule SOURCES test_contact_schedule.cpp LIBS dcmstress::control)
 dcmstress_test(test_control_whole_body_controller SOURCES test_whole_body_controller.cpp
   LIBS dcmstress::control dcmstress::test_toro)
+dcmstress_test(test_control_qp_whole_body_controller SOURCES test_qp_whole_body_controller.cpp
+  LIBS dcmstress::control dcmstress::test_toro)
+dcmstress_test(test_control_whole_body_kind SOURCES test_whole_body_kind.cpp LIBS dcmstress::control)

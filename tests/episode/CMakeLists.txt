@@ -3,6 +3,8 @@ dcmstress_test(test_episode_footstep_csv SOURCES test_footstep_csv.cpp LIBS dcms
 foreach(unit walking push stumble concurrency run world terrain sensing)
   dcmstress_test(test_episode_${unit} SOURCES test_episode_${unit}.cpp LIBS dcmstress::episode dcmstress::test_toro LABELS sim)
 endforeach()
+# The QP controller under model error, unseen ground and sensing (label robust).
+dcmstress_test(test_episode_robust SOURCES test_episode_robust.cpp LIBS dcmstress::episode dcmstress::test_toro LABELS robust)
 # Units that run no episode (label unit).
 foreach(unit episode_result episode_toml episode_tables episode_recorder)
   dcmstress_test(test_episode_${unit} SOURCES test_${unit}.cpp LIBS dcmstress::episode LABELS unit)

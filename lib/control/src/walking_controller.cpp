@@ -15,6 +15,15 @@ namespace {
 /// Yaw halfway between two yaws, on the circle.
 double mid_yaw(double a, double b) { return a + 0.5 * wrap_angle(b - a); }
 
+dcm::DcmIntegralConfig integral_config(const ControllerConfig& config) {
+  dcm::DcmIntegralConfig c;
+  if (config.kind != WholeBodyKind::Qp) return c;  // eq. (10) as the paper has it
+  c.k_i = Eigen::Vector3d(config.qp.k_i_xy, config.qp.k_i_xy, config.qp.k_i_z);
+  c.leak = config.qp.integral_leak;
+  c.limit.setConstant(config.qp.integral_limit);
+  return c;
+}
+
 }  // namespace
 
 double heading_at(const dcm::FootstepPlan& plan, const dcm::Phase& phase, const dcm::Timing& timing) noexcept {
@@ -33,16 +42,21 @@ WalkingController::WalkingController(const model::Model& model, const Controller
       b_(std::sqrt(config.timing.dz / dcm::kGravity)),
       mass_(model.total_mass()),
       data_(model),
+      mass_estimate_(mass_),
+      integrator_(integral_config(config)),
       pipeline_(config, plan),
-      contacts_(config.contact, config.timing),
-      wbc_(model, config, q_nominal) {}
+      contacts_(config.contact, config.timing) {
+  if (config.kind == WholeBodyKind::Qp) qp_.emplace(model, config, q_nominal);
+  else id_.emplace(model, config, q_nominal);
+}
 
 const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                                const std::array<double, 2>& normal_force) {
   model::update(model_, data_, q, v);
   model::mass_matrix(model_, data_);
   model::nonlinear_effects(model_, data_);
-  wbc_.measure(data_, frames_);
+  if (qp_) qp_->measure(data_, frames_);
+  else id_->measure(data_, frames_);
   const Eigen::Vector3d p_W_com = data_.p_W_com;
   const Eigen::Vector3d xi_W = p_W_com + b_ * model::com_velocity(model_, data_);
 
@@ -56,13 +70,27 @@ const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& 
   }
   const PipelineOutput& out = pipeline_.update(in);
 
-  const Eigen::Vector3d v_W_cmd = dcm::dcm_tracking_vrp(out.reference, xi_W, config_.gains.k_xi, b_);
+  Eigen::Vector3d v_W_cmd = dcm::dcm_tracking_vrp(out.reference, xi_W, config_.gains.k_xi, b_);
+  if (qp_) {
+    // Integral action on the DCM error and the weight from the measured foot forces (docs/equations.md).
+    const double dt = last_t_ ? t - *last_t_ : 0.0;
+    integrator_.update(xi_W - out.reference.xi_W, dt);
+    v_W_cmd += integrator_.vrp_offset(b_);
+    const double measured = (normal_force[0] + normal_force[1]) / dcm::kGravity;
+    if (dt > 0.0 && measured > 0.2 * mass_) {
+      mass_estimate_ += std::min(1.0, dt / config_.qp.weight_filter_time) * (measured - mass_estimate_);
+      mass_estimate_ = std::clamp(mass_estimate_, 0.5 * mass_, 2.0 * mass_);
+    }
+  }
+  last_t_ = t;
   WholeBodyTask task;
-  task.F_W = dcm::desired_contact_force(p_W_com, v_W_cmd, mass_, b_);
+  task.F_W = dcm::desired_contact_force(p_W_com, v_W_cmd, mass_estimate_, b_);
   task.heading = heading_at(pipeline_.plan(), out.phase, config_.timing);
   task.contacts = contacts_.update(out.phase, pipeline_.plan(), normal_force);
   task.swing = out.swing;
-  const Eigen::VectorXd& tau = wbc_.compute(data_, q, v, frames_, task);
+  const Eigen::VectorXd& tau =
+      qp_ ? qp_->compute(data_, q, v, frames_, task) : id_->compute(data_, q, v, frames_, task);
+  const WrenchDistribution& wrenches = qp_ ? qp_->wrenches() : id_->wrenches();
 
   log_.t = t;
   log_.phase = out.phase;
@@ -75,11 +103,11 @@ const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& 
   log_.p_W_sole = in.p_W_sole;
   for (int i = 0; i < 2; ++i) log_.R_W_sole[i] = frames_.X_W_sole[i].linear();
   log_.R_W_torso = frames_.X_W_torso.linear();
-  for (int i = 0; i < 2; ++i) log_.f_W_foot[i] = wbc_.wrenches().feet[i].f_W;
+  for (int i = 0; i < 2; ++i) log_.f_W_foot[i] = wrenches.feet[i].f_W;
   log_.dp = out.adjustment && out.adjustment->adjusted_footstep
                 ? Eigen::Vector2d((out.adjustment->p_W_adjusted - out.adjustment->p_W_nominal).head<2>())
                 : Eigen::Vector2d::Zero();
-  log_.cmp_saturated = wbc_.wrenches().cmp_saturated;
+  log_.cmp_saturated = wrenches.cmp_saturated;
   return tau;
 }
 

@@ -83,6 +83,7 @@ nlohmann::json summary_json(const EpisodeSpec& spec, const EpisodeResult& r) {
                                {"yaw_landed", td.yaw_landed}});
   }
   j["engine"] = sim::engine_name(spec.engine);
+  j["controller"] = control::to_string(r.controller);
   j["strategy"] = control::strategy_name(spec.strategy);
   j["gait"] = gait_json(spec);
   return j;

@@ -92,6 +92,7 @@ struct Built {
   static control::ControllerConfig controller_config_of(const robot::RobotAssets& robot, const EpisodeSpec& spec) {
     control::ControllerConfig config = robot::controller_config(robot.config, spec.t_ss, spec.t_ds, spec.strategy);
     config.swing.apex_height = spec.swing_apex;
+    if (spec.controller) config.kind = *spec.controller;
     return config;
   }
 
@@ -254,6 +255,7 @@ EpisodeResult EpisodeRun::finish() {
   b.meter.finish(s.result);
   b.body.finish(s.result);
   s.result.swing_touchdown_error_x = swing_touchdown_error_x(*s.member, s.result);
+  s.result.controller = s.member->controller.value_or(s.robot.config.controller_kind);
   if (!s.member->world_is_default()) {
     s.result.indicators.max_foot_slip = b.feet.max_slip();
     if (const auto k = perturbed_footstep(*s.member))

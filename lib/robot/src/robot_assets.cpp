@@ -32,6 +32,8 @@ RobotAssets load_robot_assets(const std::filesystem::path& robot_folder) {
 control::ControllerConfig controller_config(const RobotConfig& config, double t_ss, double t_ds,
                                             const control::Strategy& strategy) {
   control::ControllerConfig c;
+  c.kind = config.controller_kind;
+  c.qp = config.qp;
   c.timing = dcm::Timing{t_ss, t_ds, config.stance.com_height};
   c.strategy = strategy;
   c.gains = config.controller;

@@ -102,6 +102,24 @@ void read_mesh_boxes(StrictTomlTable& root, MeshConfig& meshes) {
   }
 }
 
+/// [controller.qp]: every key optional, the defaults of control::QpConfig.
+void read_qp_config(StrictTomlTable& controller, control::QpConfig& qp) {
+  StrictTomlTable t = controller.table("qp", {"torque_fraction", "cop_margin", "min_normal_force", "stance_damping",
+                                              "w_torso", "w_torque", "w_cop", "w_leg_posture"});
+  const auto read = [&](std::string_view key, double& value, double lower, double upper, std::string_view unit,
+                        bool open_lower) {
+    if (t.has(key)) value = t.number(key, lower, upper, unit, open_lower);
+  };
+  read("torque_fraction", qp.torque_fraction, 0.0, 1.0, "(fraction of the URDF effort)", true);
+  read("cop_margin", qp.cop_margin, 0.0, 0.2, "m", false);
+  read("min_normal_force", qp.min_normal_force, 0.0, 1e4, "N", false);
+  read("stance_damping", qp.stance_damping, 0.0, 1e3, "1/s", false);
+  read("w_torso", qp.w_torso, 0.0, 1e6, "(weight)", false);
+  read("w_torque", qp.w_torque, 0.0, 1e6, "(weight)", false);
+  read("w_cop", qp.w_cop, 0.0, 1e6, "(weight)", false);
+  read("w_leg_posture", qp.w_leg_posture, 0.0, 1e6, "(weight)", false);
+}
+
 }  // namespace
 
 RobotConfig parse_robot_config(const std::string& toml_text, const std::filesystem::path& file,
@@ -144,8 +162,15 @@ RobotConfig parse_robot_config(const std::string& toml_text, const std::filesyst
   config.step_limits.max_dy = limits.number("y", 0.0, 1.0, "m", true);
   config.step_limits.min_foot_distance = limits.number("min_foot_distance", 0.0, 2.0, "m");
 
-  StrictTomlTable gains =
-      root.table("controller", {"torso_link", "k_xi", "swing_frequency", "torso_frequency", "posture_frequency"});
+  StrictTomlTable gains = root.table("controller", {"kind", "qp", "torso_link", "k_xi", "swing_frequency",
+                                                    "torso_frequency", "posture_frequency"});
+  if (gains.has("kind")) {
+    const std::string kind = gains.string("kind");
+    const auto parsed = control::whole_body_kind_from_name(kind);
+    if (!parsed) gains.error("kind", "'" + kind + "' is not a whole-body controller (allowed: inverse-dynamics, qp)");
+    config.controller_kind = *parsed;
+  }
+  if (gains.has("qp")) read_qp_config(gains, config.qp);
   config.torso_link = gains.string("torso_link");
   control::Gains& c = config.controller;
   c.k_xi.setConstant(gains.number("k_xi", 0.0, 20.0, "1/s", true));

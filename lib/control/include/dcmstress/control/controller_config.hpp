@@ -11,6 +11,7 @@
 
 #include "dcmstress/control/strategy.hpp"
 #include "dcmstress/control/swing_trajectory.hpp"
+#include "dcmstress/control/whole_body_kind.hpp"
 #include "dcmstress/control/wrench_distribution.hpp"
 #include "dcmstress/dcm/convex_polygon.hpp"
 #include "dcmstress/dcm/step_limits.hpp"
@@ -43,7 +44,29 @@ struct ContactConfig {
   double touchdown_force = 30.0;  ///< N, normal force above which a foot counts as landed
 };
 
+/// The QP whole-body controller's limits and task weights
+/// (qp_whole_body_controller.hpp). Weights are dimensionless after each
+/// task's residual is divided by its scale (docs/controller.md).
+struct QpConfig {
+  double torque_fraction = 0.8;    ///< 1, |tau_k| <= this fraction of the URDF effort of joint k
+  double cop_margin = 0.02;        ///< m, each foot's CoP stays this far inside its sole polygon
+  double min_normal_force = 10.0;  ///< N, least normal force of a foot in full contact
+  double stance_damping = 20.0;    ///< 1/s, a stance sole's velocity decays at this rate
+  double w_torso = 0.1;            ///< torso orientation, per (rad/s^2 x 10 kg m^2 / (m g))^2
+  double w_torque = 1e-3;          ///< torques, per (tau_k / effort_k)^2
+  double w_cop = 1e-5;             ///< each foot's moment about its sole centre, per (N m / (m g x 0.1 m))^2
+  double w_leg_posture = 1e-4;     ///< leg joint accelerations toward the posture PD, per (rad/s^2 / 100)^2
+  // Tracking that rejects model error (walking_controller.hpp; docs/equations.md).
+  double k_i_xy = 1.0;              ///< 1/s^2, integral gain of the DCM law, x and y
+  double k_i_z = 2.0;               ///< 1/s^2, integral gain of the DCM law's z: the CoM-height loop
+  double integral_leak = 0.2;       ///< 1/s, bleed-off of the integral state
+  double integral_limit = 0.05;     ///< m s, anti-windup bound of each axis of the integral state
+  double weight_filter_time = 0.5;  ///< s, time constant of the weight estimate from the measured foot forces
+};
+
 struct ControllerConfig {
+  WholeBodyKind kind = WholeBodyKind::InverseDynamics;
+  QpConfig qp;
   dcm::Timing timing;  ///< T_SS, T_DS, dz
   Strategy strategy;
   Gains gains;

@@ -6,13 +6,16 @@
 /// (whole_body_controller.hpp).
 
 #include <array>
+#include <optional>
 
 #include <Eigen/Core>
 
 #include "dcmstress/control/contact_schedule.hpp"
 #include "dcmstress/control/controller_config.hpp"
+#include "dcmstress/control/qp_whole_body_controller.hpp"
 #include "dcmstress/control/reference_pipeline.hpp"
 #include "dcmstress/control/whole_body_controller.hpp"
+#include "dcmstress/dcm/dcm_integrator.hpp"
 #include "dcmstress/dcm/footstep_plan.hpp"
 #include "dcmstress/model/data.hpp"
 #include "dcmstress/model/model.hpp"
@@ -56,6 +59,11 @@ class WalkingController {
   const PipelineOutput& pipeline_output() const noexcept { return pipeline_.output(); }
   const ReferencePipeline& pipeline() const noexcept { return pipeline_; }
   double mass() const noexcept { return mass_; }
+  /// kg, the mass the DCM law's force uses: the model's, or under the QP
+  /// controller the estimate from the measured foot forces.
+  double mass_estimate() const noexcept { return mass_estimate_; }
+  /// The QP controller's statistics, or nullptr under the inverse-dynamics controller.
+  const QpStatistics* qp_statistics() const noexcept { return qp_ ? &qp_->statistics() : nullptr; }
 
  private:
   const model::Model& model_;
@@ -63,9 +71,13 @@ class WalkingController {
   double b_;
   double mass_;
   model::Data data_;
+  double mass_estimate_;
+  dcm::DcmIntegrator integrator_;  ///< zero gains under the inverse-dynamics controller
+  std::optional<double> last_t_;
   ReferencePipeline pipeline_;
   ContactSchedule contacts_;
-  WholeBodyController wbc_;
+  std::optional<WholeBodyController> id_;    ///< config.kind == InverseDynamics
+  std::optional<QpWholeBodyController> qp_;  ///< config.kind == Qp
   MeasuredFrames frames_;
   TickLog log_;
 };

@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 
 #include "dcmstress/control/angles.hpp"
+#include "dcmstress/control/whole_body_kind.hpp"
 
 namespace dcmstress::episode {
 
@@ -101,6 +102,7 @@ struct EpisodeResult {
   /// touchdown.
   std::optional<double> swing_touchdown_error_x;
   Indicators indicators;
+  control::WholeBodyKind controller = control::WholeBodyKind::InverseDynamics;  ///< the one that ran
 };
 
 }  // namespace dcmstress::episode

@@ -14,6 +14,7 @@
 
 #include "dcmstress/control/gait.hpp"
 #include "dcmstress/control/strategy.hpp"
+#include "dcmstress/control/whole_body_kind.hpp"
 #include "dcmstress/dcm/phase.hpp"
 #include "dcmstress/sim/engine_kind.hpp"
 
@@ -127,6 +128,8 @@ struct EpisodeSpec {
                                                       ///< leaves its rest point e^(-t/b) before the walk: 1.5 s
                                                       ///< start it within 0.1 mm of rest)
   control::Strategy strategy;
+  std::optional<control::WholeBodyKind> controller;  ///< the whole-body controller; default: robot.toml's
+                                                     ///< [controller] kind
   std::optional<Push> push;
   std::optional<SwingDisturbance> swing_disturbance;
   Termination termination;
