@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "dcmstress/control/walking_controller.hpp"
@@ -37,8 +38,11 @@ void BM_ControllerTick(benchmark::State& state) {
   StateRecorder recorder;
   episode::run_episode(robot, spec, &recorder);
 
-  const control::ControllerConfig config =
+  // Arg 0: the inverse-dynamics controller, 1: the QP controller, on the same recorded states.
+  control::ControllerConfig config =
       test::toro_controller_config(spec.t_ss, spec.t_ds, spec.strategy, DCMSTRESS_SOURCE_DIR);
+  config.kind = state.range(0) == 1 ? control::WholeBodyKind::Qp : control::WholeBodyKind::InverseDynamics;
+  state.SetLabel(std::string(control::to_string(config.kind)));
   const dcm::FootstepPlan plan = episode::episode_plan(robot, spec);
   std::size_t k = 0;
   std::unique_ptr<control::WalkingController> controller;
@@ -53,6 +57,6 @@ void BM_ControllerTick(benchmark::State& state) {
     k = (k + 1) % recorder.states.size();
   }
 }
-BENCHMARK(BM_ControllerTick);
+BENCHMARK(BM_ControllerTick)->Arg(0)->Arg(1);
 
 }  // namespace

@@ -88,9 +88,10 @@ void check_consistent(const Fixture& f, const control::QpWholeBodyController& wb
     if (f_s.z() > 1.0) {
       const Eigen::Vector2d cop(-t_s.y() / f_s.z(), t_s.x() / f_s.z());
       const dcm::ConvexPolygon& polygon = f.config.foot_polygons[i];
+      const double margin = wbc.statistics().saturated > 0 ? qp.saturated_cop_margin : qp.cop_margin;
       for (std::size_t j = 0; j < polygon.size(); ++j) {
         const dcm::HalfPlane e = polygon.half_plane(j);
-        CHECK(e.normal.dot(cop) <= e.offset - qp.cop_margin + 1e-6);
+        CHECK(e.normal.dot(cop) <= e.offset - margin + 1e-6);
       }
     }
   }
@@ -132,6 +133,7 @@ TEST_CASE("QP whole-body torques: RNEA of the expected acceleration, wrenches in
        << " support, seed " << seed << ": " << qp::to_string(wbc.solution().status));
   REQUIRE(wbc.solution().status == qp::Status::Optimal);
   CHECK(wbc.statistics().fallback == 0);
+  CHECK(wbc.statistics().saturated == 0);
   check_consistent(f, wbc, tau, frames, task);
   const control::WrenchDistribution& w = wbc.wrenches();
   CHECK((w.f_W_total - task.F_W).norm() < 0.01 * f.weight());
@@ -149,7 +151,8 @@ TEST_CASE("QP whole-body torques: RNEA of the expected acceleration, wrenches in
   }
 }
 
-TEST_CASE("QP whole-body controller: a force the feet cannot give is cut to what the cones allow", "[control][qp]") {
+TEST_CASE("QP whole-body controller: a force the feet cannot give is cut to what the whole sole allows",
+          "[control][qp]") {
   Fixture f(4);
   control::QpWholeBodyController wbc(f.model, f.config, f.robot.q_nominal);
   control::MeasuredFrames frames;
@@ -161,6 +164,15 @@ TEST_CASE("QP whole-body controller: a force the feet cannot give is cut to what
   check_consistent(f, wbc, tau, frames, task);
   CHECK(wbc.wrenches().cmp_saturated);
   CHECK(wbc.wrenches().f_W_total.x() < 400.0 * 0.8);
+  // Solved again with the saturated margin: the CoP reaches past cop_margin, to saturated_cop_margin.
+  CHECK(wbc.statistics().saturated == 1);
+  double heel = 0.0;  // m, the sole's back edge (x < 0)
+  for (std::size_t j = 0; j < f.config.foot_polygons[0].size(); ++j)
+    heel = std::min(heel, f.config.foot_polygons[0].vertex(j).x());
+  for (int i = 0; i < 2; ++i) {
+    const auto [f_s, t_s] = in_sole(wbc.wrenches().feet[i], frames.X_W_sole[i]);
+    CHECK(-t_s.y() / f_s.z() == Approx(heel + f.config.qp.saturated_cop_margin).margin(1e-6));
+  }
 }
 
 TEST_CASE("QP whole-body controller: tighter torque limits are met, or the fallback says so", "[control][qp]") {

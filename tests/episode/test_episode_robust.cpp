@@ -62,3 +62,47 @@ TEST_CASE("the QP controller walks 10 steps under model error, unseen ground and
   CHECK(r.steps_completed == 11);
   CHECK(r.controller == control::WholeBodyKind::Qp);
 }
+
+namespace {
+
+/// The smallest distance (m) of the stance foot's commanded CoP inside its
+/// sole polygon over the single-support ticks of the walk.
+class StanceCopMargin final : public episode::EpisodeObserver {
+ public:
+  explicit StanceCopMargin(const dcm::ConvexPolygon& sole) : sole_(sole) {}
+  void on_tick(const episode::TickRecord& r) override {
+    const control::TickLog& log = *r.control;
+    if (log.phase.support != dcm::Support::Single || log.phase.t < 0.0) return;
+    const int stance = log.f_W_foot[0].z() > log.f_W_foot[1].z() ? 0 : 1;
+    const Eigen::Vector3d p_W(log.cop_W_foot[stance].x(), log.cop_W_foot[stance].y(), log.p_W_sole[stance].z());
+    const Eigen::Vector2d p_sole = (log.R_W_sole[stance].transpose() * (p_W - log.p_W_sole[stance])).head<2>();
+    for (std::size_t j = 0; j < sole_.size(); ++j) {
+      const dcm::HalfPlane e = sole_.half_plane(j);
+      min_margin = std::min(min_margin, e.offset - e.normal.dot(p_sole));
+    }
+    ++ticks;
+  }
+  double min_margin = 1.0;
+  long ticks = 0;
+
+ private:
+  dcm::ConvexPolygon sole_;
+};
+
+}  // namespace
+
+TEST_CASE("the QP controller's nominal walk: torques within 0.80 of the effort, the CoP 1.5 cm inside the sole",
+          "[episode][robust]") {
+  const sim::EngineKind engine = GENERATE(sim::EngineKind::kBullet, sim::EngineKind::kMujoco);
+  episode::EpisodeSpec spec;
+  spec.engine = engine;
+  spec.controller = control::WholeBodyKind::Qp;
+  StanceCopMargin cop(dcm::ConvexPolygon::from_vertices(test::toro().config.feet.left.polygon));
+  const episode::EpisodeResult r = episode::run_episode(test::toro(), spec, &cop);
+  INFO(name_of(engine) << ": " << r.reason << ", peak torque fraction " << *r.indicators.peak_torque_fraction
+                       << ", least commanded CoP margin " << cop.min_margin << " m over " << cop.ticks << " ticks");
+  CHECK(r.outcome == episode::Outcome::Recovered);
+  CHECK(cop.ticks > 4000);
+  CHECK(*r.indicators.peak_torque_fraction <= 0.80 + 1e-9);
+  CHECK(cop.min_margin >= 0.015);
+}

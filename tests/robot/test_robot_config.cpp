@@ -249,3 +249,47 @@ TEST_CASE("a second robot is a folder: another URDF and robot.toml load with no 
   CHECK(robot_nominal_stance(model, config).size() == model.nq());
   std::filesystem::remove_all(folder);
 }
+
+TEST_CASE("robot.toml's [controller] kind and qp table: defaults, values, errors naming the key") {
+  const std::string file = (kToro / "robot.toml").string();
+  const RobotConfig toro = parse_robot_config(read(kToro / "robot.toml"), file, kToro);
+  CHECK(toro.controller_kind == dcmstress::control::WholeBodyKind::InverseDynamics);
+  CHECK(toro.qp.torque_fraction == 0.8);
+
+  const std::string with_qp = toro_toml_with(
+      "torso_link = \"torso\"",
+      "kind = \"qp\"\nqp = { torque_fraction = 0.7, cop_margin = 0.015, k_i_z = 1.5 }\ntorso_link = \"torso\"");
+  const RobotConfig qp = parse_robot_config(with_qp, file, kToro);
+  CHECK(qp.controller_kind == dcmstress::control::WholeBodyKind::Qp);
+  CHECK(qp.qp.torque_fraction == 0.7);
+  CHECK(qp.qp.cop_margin == 0.015);
+  CHECK(qp.qp.k_i_z == 1.5);
+  CHECK(qp.qp.saturated_cop_margin == 0.005);  // the default, below cop_margin
+
+  SECTION("an unknown controller") {
+    const std::string text = toro_toml_with("torso_link = \"torso\"", "kind = \"mpc\"\ntorso_link = \"torso\"");
+    CHECK_THAT(parse_error(text),
+               Contains(file + ":" + std::to_string(line_of(text, "kind =")) + ": controller.kind") &&
+                   Contains("'mpc' is not a whole-body controller (allowed: inverse-dynamics, qp)"));
+  }
+  SECTION("an unknown qp key") {
+    CHECK_THAT(parse_error(toro_toml_with("torso_link = \"torso\"", "qp = { torque = 0.7 }\ntorso_link = \"torso\"")),
+               Contains("controller.qp.torque: unknown key"));
+  }
+  SECTION("a CoP margin as wide as the sole") {
+    CHECK_THAT(parse_error(
+                   toro_toml_with("torso_link = \"torso\"", "qp = { cop_margin = 0.05 }\ntorso_link = \"torso\"")),
+               Contains("controller.qp.cop_margin: must be less than the sole's 0.0475"));
+  }
+  SECTION("a saturated margin above the margin") {
+    CHECK_THAT(parse_error(
+                   toro_toml_with("torso_link = \"torso\"",
+                                  "qp = { cop_margin = 0.01, saturated_cop_margin = 0.02 }\ntorso_link = \"torso\"")),
+               Contains("controller.qp.saturated_cop_margin: must not exceed cop_margin"));
+  }
+  SECTION("a torque fraction of 0") {
+    CHECK_THAT(parse_error(
+                   toro_toml_with("torso_link = \"torso\"", "qp = { torque_fraction = 0 }\ntorso_link = \"torso\"")),
+               Contains("controller.qp.torque_fraction"));
+  }
+}

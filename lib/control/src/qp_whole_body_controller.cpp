@@ -46,10 +46,12 @@ QpWholeBodyController::QpWholeBodyController(const model::Model& model, const Co
       tau_(Eigen::VectorXd::Zero(model.n_joints())),
       lower_tau_(model.n_joints()),
       upper_tau_(model.n_joints()) {
-  if (!(config.qp.torque_fraction > 0.0) || !(config.qp.cop_margin >= 0.0) || !(config.qp.min_normal_force >= 0.0) ||
-      !(config.qp.stance_damping >= 0.0))
+  const QpConfig& c = config.qp;
+  if (!(c.torque_fraction > 0.0) || !(c.saturated_cop_margin >= 0.0) || !(c.cop_margin >= c.saturated_cop_margin) ||
+      !(c.saturation_force >= 0.0) || !(c.min_normal_force >= 0.0) || !(c.stance_damping >= 0.0))
     throw std::invalid_argument(
-        "QP controller: torque_fraction must be > 0, cop_margin, min_normal_force and stance_damping >= 0");
+        "QP controller: torque_fraction must be > 0; cop_margin >= saturated_cop_margin >= 0; saturation_force, "
+        "min_normal_force and stance_damping >= 0");
   for (int foot = 0; foot < 2; ++foot) {
     const dcm::ConvexPolygon& polygon = polygons_[foot];
     if (polygon.size() < 3) throw std::invalid_argument("QP controller: a foot polygon needs 3 vertices or more");
@@ -58,6 +60,7 @@ QpWholeBodyController::QpWholeBodyController(const model::Model& model, const Co
         throw std::invalid_argument("QP controller: the sole polygon shrunk by cop_margin is empty at its origin");
   }
   cone_first_ = {0, cone_rows(polygons_[0])};
+  for (int i = 0; i < 2; ++i) cop_first_[i] = cone_first_[i] + 5;  // after the normal force and friction rows
   torque_first_ = cone_rows(polygons_[0]) + cone_rows(polygons_[1]);
   for (int k = 0; k < model.n_joints(); ++k) effort_[k] = model.joint_limits()[k].effort;
 }
@@ -66,6 +69,28 @@ void QpWholeBodyController::add_cost(int rows, double weight) noexcept {
   const auto A = A_.topRows(rows);
   problem_.H.noalias() += weight * A.transpose() * A;
   problem_.g.noalias() -= weight * A.transpose() * b_.head(rows);
+}
+
+// The CoP p = (-tau_y, tau_x) / f_z of each foot (sole frame) inside each
+// edge n^T p <= d - margin: n_x (-tau_y) + n_y tau_x - (d - margin) f_z <= 0.
+void QpWholeBodyController::set_cop_rows(const MeasuredFrames& frames, double margin) noexcept {
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Matrix3d& R = frames.X_W_sole[i].linear();
+    const int col = 6 + 6 * i;
+    for (std::size_t j = 0; j < polygons_[i].size(); ++j) {
+      const int r = cop_first_[i] + static_cast<int>(j);
+      const dcm::HalfPlane e = polygons_[i].half_plane(j);
+      problem_.C.block<1, 3>(r, col) = (-(e.offset - margin) * R.col(2)).transpose();
+      problem_.C.block<1, 3>(r, col + 3) = (R * Eigen::Vector3d(e.normal.y(), -e.normal.x(), 0.0)).transpose();
+      problem_.lower[r] = -kInf;
+      problem_.upper[r] = 0.0;
+    }
+  }
+}
+
+bool QpWholeBodyController::force_met(const Eigen::VectorXd& x, const WholeBodyTask& task) const noexcept {
+  const Eigen::Vector3d f = x.segment<3>(6) + x.segment<3>(12);
+  return (f - task.F_W).norm() <= config_.saturation_force * weight_;
 }
 
 void QpWholeBodyController::build(const model::Data& data, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
@@ -115,15 +140,13 @@ void QpWholeBodyController::build(const model::Data& data, const Eigen::VectorXd
     row(Eigen::Vector3d(1, 0, friction_), none, 0.0, kInf);
     row(Eigen::Vector3d(0, 1, -friction_), none, -kInf, 0.0);
     row(Eigen::Vector3d(0, 1, friction_), none, 0.0, kInf);
-    // CoP p = (-tau_y, tau_x) / f_z inside each edge n^T p <= d - margin.
-    for (std::size_t j = 0; j < polygons_[i].size(); ++j) {
-      const dcm::HalfPlane e = polygons_[i].half_plane(j);
-      row(-(e.offset - config_.cop_margin) * z, Eigen::Vector3d(e.normal.y(), -e.normal.x(), 0.0), -kInf, 0.0);
-    }
+    r += static_cast<int>(polygons_[i].size());  // the CoP rows: set_cop_rows
     const double yaw = friction_ * torsion_radius_;
     row(-yaw * z, z, -kInf, 0.0);
     row(yaw * z, z, 0.0, kInf);
   }
+
+  set_cop_rows(frames, config_.cop_margin);
 
   // Cost.
   P.H.setZero();
@@ -176,6 +199,13 @@ const Eigen::VectorXd& QpWholeBodyController::compute(const model::Data& data, c
   build(data, q, v, frames, task);
   const qp::Solution* s = &solver_.solve(problem_);
   stats_.max_iterations = std::max(stats_.max_iterations, s->iterations);
+  if (s->status == qp::Status::Optimal && !force_met(s->x, task) && config_.saturated_cop_margin < config_.cop_margin) {
+    // The ankle strategy at its limit: the CoP may go nearer the sole's edge.
+    ++stats_.saturated;
+    set_cop_rows(frames, config_.saturated_cop_margin);
+    s = &solver_.solve(problem_);
+    stats_.max_iterations = std::max(stats_.max_iterations, s->iterations);
+  }
   if (s->status != qp::Status::Optimal) {
     // The torque limits may contradict the contact constraints: drop them.
     ++stats_.without_torque_rows;

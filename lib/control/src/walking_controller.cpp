@@ -103,7 +103,10 @@ const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& 
   log_.p_W_sole = in.p_W_sole;
   for (int i = 0; i < 2; ++i) log_.R_W_sole[i] = frames_.X_W_sole[i].linear();
   log_.R_W_torso = frames_.X_W_torso.linear();
-  for (int i = 0; i < 2; ++i) log_.f_W_foot[i] = wrenches.feet[i].f_W;
+  for (int i = 0; i < 2; ++i) {
+    log_.f_W_foot[i] = wrenches.feet[i].f_W;
+    log_.cop_W_foot[i] = wrenches.feet[i].cop_W;
+  }
   log_.dp = out.adjustment && out.adjustment->adjusted_footstep
                 ? Eigen::Vector2d((out.adjustment->p_W_adjusted - out.adjustment->p_W_nominal).head<2>())
                 : Eigen::Vector2d::Zero();

@@ -1,12 +1,16 @@
 #include "dcmstress/robot/robot_config.hpp"
 
+#include <algorithm>
 #include <array>
+#include <limits>
 #include <numbers>
+#include <span>
 #include <string>
 #include <string_view>
 
 #include <toml++/toml.h>
 
+#include "dcmstress/dcm/convex_polygon.hpp"
 #include "dcmstress/input_error.hpp"
 #include "dcmstress/io/strict_toml_table.hpp"
 #include "dcmstress/io/text_file.hpp"
@@ -102,22 +106,48 @@ void read_mesh_boxes(StrictTomlTable& root, MeshConfig& meshes) {
   }
 }
 
+/// m, the least distance of a sole polygon's origin to its edges (both feet).
+double sole_inner_radius(const FeetConfig& feet) {
+  double r = std::numeric_limits<double>::infinity();
+  for (const auto* vertices : {&feet.left.polygon, &feet.right.polygon}) {
+    const dcm::ConvexPolygon p = dcm::ConvexPolygon::from_vertices(std::span<const Eigen::Vector2d>(*vertices));
+    for (std::size_t j = 0; j < p.size(); ++j) r = std::min(r, p.half_plane(j).offset);
+  }
+  return r;
+}
+
 /// [controller.qp]: every key optional, the defaults of control::QpConfig.
-void read_qp_config(StrictTomlTable& controller, control::QpConfig& qp) {
-  StrictTomlTable t = controller.table("qp", {"torque_fraction", "cop_margin", "min_normal_force", "stance_damping",
-                                              "w_torso", "w_torque", "w_cop", "w_leg_posture"});
+void read_qp_config(StrictTomlTable& controller, const FeetConfig& feet, control::QpConfig& qp) {
+  StrictTomlTable t =
+      controller.table("qp", {"torque_fraction", "cop_margin", "saturated_cop_margin", "saturation_force",
+                              "min_normal_force", "stance_damping", "w_torso", "w_torque", "w_cop", "w_leg_posture",
+                              "k_i_xy", "k_i_z", "integral_leak", "integral_limit", "weight_filter_time"});
   const auto read = [&](std::string_view key, double& value, double lower, double upper, std::string_view unit,
                         bool open_lower) {
     if (t.has(key)) value = t.number(key, lower, upper, unit, open_lower);
   };
   read("torque_fraction", qp.torque_fraction, 0.0, 1.0, "(fraction of the URDF effort)", true);
   read("cop_margin", qp.cop_margin, 0.0, 0.2, "m", false);
+  read("saturated_cop_margin", qp.saturated_cop_margin, 0.0, 0.2, "m", false);
+  read("saturation_force", qp.saturation_force, 0.0, 1.0, "(fraction of the weight)", false);
   read("min_normal_force", qp.min_normal_force, 0.0, 1e4, "N", false);
   read("stance_damping", qp.stance_damping, 0.0, 1e3, "1/s", false);
   read("w_torso", qp.w_torso, 0.0, 1e6, "(weight)", false);
   read("w_torque", qp.w_torque, 0.0, 1e6, "(weight)", false);
   read("w_cop", qp.w_cop, 0.0, 1e6, "(weight)", false);
   read("w_leg_posture", qp.w_leg_posture, 0.0, 1e6, "(weight)", false);
+  read("k_i_xy", qp.k_i_xy, 0.0, 100.0, "1/s^2", false);
+  read("k_i_z", qp.k_i_z, 0.0, 100.0, "1/s^2", false);
+  read("integral_leak", qp.integral_leak, 0.0, 100.0, "1/s", false);
+  read("integral_limit", qp.integral_limit, 0.0, 1.0, "m s", false);
+  read("weight_filter_time", qp.weight_filter_time, 0.0, 100.0, "s", true);
+  const double radius = sole_inner_radius(feet);
+  if (qp.cop_margin >= radius)
+    t.error("cop_margin", "must be less than the sole's " + std::to_string(radius) +
+                              " m from its origin to its nearest edge (the CoP would have nowhere to go)");
+  if (!t.has("saturated_cop_margin")) qp.saturated_cop_margin = std::min(qp.saturated_cop_margin, qp.cop_margin);
+  if (qp.saturated_cop_margin > qp.cop_margin)
+    t.error("saturated_cop_margin", "must not exceed cop_margin (" + std::to_string(qp.cop_margin) + " m)");
 }
 
 }  // namespace
@@ -170,7 +200,7 @@ RobotConfig parse_robot_config(const std::string& toml_text, const std::filesyst
     if (!parsed) gains.error("kind", "'" + kind + "' is not a whole-body controller (allowed: inverse-dynamics, qp)");
     config.controller_kind = *parsed;
   }
-  if (gains.has("qp")) read_qp_config(gains, config.qp);
+  if (gains.has("qp")) read_qp_config(gains, config.feet, config.qp);
   config.torso_link = gains.string("torso_link");
   control::Gains& c = config.controller;
   c.k_xi.setConstant(gains.number("k_xi", 0.0, 20.0, "1/s", true));

@@ -48,14 +48,17 @@ struct ContactConfig {
 /// (qp_whole_body_controller.hpp). Weights are dimensionless after each
 /// task's residual is divided by its scale (docs/controller.md).
 struct QpConfig {
-  double torque_fraction = 0.8;    ///< 1, |tau_k| <= this fraction of the URDF effort of joint k
-  double cop_margin = 0.02;        ///< m, each foot's CoP stays this far inside its sole polygon
-  double min_normal_force = 10.0;  ///< N, least normal force of a foot in full contact
-  double stance_damping = 20.0;    ///< 1/s, a stance sole's velocity decays at this rate
-  double w_torso = 0.1;            ///< torso orientation, per (rad/s^2 x 10 kg m^2 / (m g))^2
-  double w_torque = 1e-3;          ///< torques, per (tau_k / effort_k)^2
-  double w_cop = 1e-5;             ///< each foot's moment about its sole centre, per (N m / (m g x 0.1 m))^2
-  double w_leg_posture = 1e-4;     ///< leg joint accelerations toward the posture PD, per (rad/s^2 / 100)^2
+  double torque_fraction = 0.8;         ///< 1, |tau_k| <= this fraction of the URDF effort of joint k
+  double cop_margin = 0.02;             ///< m, each foot's CoP stays this far inside its sole polygon ...
+  double saturated_cop_margin = 0.005;  ///< m, ... or this far, when the DCM law's force cannot be met
+                                        ///< within cop_margin (the ankle strategy at its limit)
+  double saturation_force = 0.02;       ///< 1, of the weight: the force error that counts as not met
+  double min_normal_force = 10.0;       ///< N, least normal force of a foot in full contact
+  double stance_damping = 20.0;         ///< 1/s, a stance sole's velocity decays at this rate
+  double w_torso = 0.1;                 ///< torso orientation, per (rad/s^2 x 10 kg m^2 / (m g))^2
+  double w_torque = 1e-3;               ///< torques, per (tau_k / effort_k)^2
+  double w_cop = 1e-5;                  ///< each foot's moment about its sole centre, per (N m / (m g x 0.1 m))^2
+  double w_leg_posture = 1e-4;          ///< leg joint accelerations toward the posture PD, per (rad/s^2 / 100)^2
   // Tracking that rejects model error (walking_controller.hpp; docs/equations.md).
   double k_i_xy = 1.0;              ///< 1/s^2, integral gain of the DCM law, x and y
   double k_i_z = 2.0;               ///< 1/s^2, integral gain of the DCM law's z: the CoM-height loop

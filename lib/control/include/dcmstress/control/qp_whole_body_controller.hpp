@@ -13,7 +13,10 @@
 /// Inequalities, per foot in its sole frame: the normal force within
 /// [f_min, share_limit F_z] (a foot of share 0 carries nothing), a friction
 /// pyramid inscribed in the cone of the configured friction, the centre of
-/// pressure inside the sole polygon shrunk by a margin, a yaw-torque bound;
+/// pressure inside the sole polygon shrunk by a margin (cop_margin; a tick
+/// whose force that leaves more than saturation_force short is solved again
+/// with saturated_cop_margin: the ankle strategy may use the whole sole when
+/// it must), a yaw-torque bound;
 /// and every joint torque within a fraction of its URDF effort.
 /// Cost, each residual divided by its scale: the total contact force against
 /// the DCM law's F_W, the torso orientation PD, the torques, each foot's
@@ -42,6 +45,7 @@ namespace dcmstress::control {
 /// How the QP fared over the controller's life.
 struct QpStatistics {
   long ticks = 0;                ///< compute() calls
+  long saturated = 0;            ///< ticks solved again with the saturated CoP margin
   long without_torque_rows = 0;  ///< ticks solved only after the torque limits were dropped
   long fallback = 0;             ///< ticks that used the inverse-dynamics controller
   int max_iterations = 0;        ///< largest active-set changes of one solve
@@ -76,6 +80,8 @@ class QpWholeBodyController {
   void build(const model::Data& data, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const MeasuredFrames& frames,
              const WholeBodyTask& task);
   void add_cost(int rows, double weight) noexcept;
+  void set_cop_rows(const MeasuredFrames& frames, double margin) noexcept;
+  bool force_met(const Eigen::VectorXd& x, const WholeBodyTask& task) const noexcept;
   void fill_wrenches(const Eigen::VectorXd& x, const MeasuredFrames& frames, const WholeBodyTask& task,
                      const Eigen::Vector3d& p_W_com);
 
@@ -87,6 +93,7 @@ class QpWholeBodyController {
   TaskAccelerations tasks_;
   WholeBodyController fallback_;
   std::array<dcm::ConvexPolygon, 2> polygons_;
+  std::array<int, 2> cop_first_{0, 0};   ///< first CoP edge row of each foot
   std::array<int, 2> cone_first_{0, 0};  ///< first inequality row of each foot's cone
   int torque_first_ = 0;                 ///< first inequality row of the torque limits
   Eigen::VectorXd effort_;               ///< N m (size n)

@@ -35,7 +35,8 @@ struct TickLog {
   std::array<Eigen::Vector3d, 2> p_W_sole{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< m
   std::array<Eigen::Matrix3d, 2> R_W_sole{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
   Eigen::Matrix3d R_W_torso = Eigen::Matrix3d::Identity();  ///< measured torso orientation
-  std::array<Eigen::Vector3d, 2> f_W_foot{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< N, commanded
+  std::array<Eigen::Vector3d, 2> f_W_foot{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};    ///< N, commanded
+  std::array<Eigen::Vector2d, 2> cop_W_foot{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  ///< m, commanded CoP
   Eigen::Vector2d dp = Eigen::Vector2d::Zero();  ///< m, footstep adjustment after clamping
   bool cmp_saturated = false;
 };
