@@ -1,8 +1,7 @@
 // Integration test (ctest label `robust`, Bullet and MuJoCo): the QP
 // whole-body controller walks what the robot meets unpushed, 10 steps of
 // 0.15 m at 0.5/0.1 s: a mass error of -15 % and +15 %, a 10 kg payload at
-// the torso and 0.1 m forward, 0.2 m up; an unseen 3 cm step down (2.5 cm on
-// MuJoCo, see below) and up; a
+// the torso and 0.1 m forward, 0.2 m up; an unseen 3 cm step down and up; a
 // compliant ground of 2e5 N/m; 10 and 20 ms of latency the controller does
 // not know of; 0.02 rad of joint-angle noise. Rough ground is a campaign
 // (campaigns/robustness, docs/controller.md). The inverse-dynamics
@@ -50,11 +49,6 @@ TEST_CASE("the QP controller walks 10 steps under model error, unseen ground and
   spec.engine = engine;
   spec.controller = control::WholeBodyKind::Qp;
   world.apply(spec);
-  // Measured: MuJoCo falls at a 3 cm step down after 7 steps (it walks 2.5 cm;
-  // the inverse-dynamics controller falls at 2 cm). The foot lands late and
-  // the clock moves the load to it early: touchdown by contact is still to
-  // come (docs/controller.md, "The QP whole-body controller").
-  if (engine == sim::EngineKind::kMujoco && spec.ground.step_height == -0.03) spec.ground.step_height = -0.025;
   const episode::EpisodeResult r = episode::run_episode(test::toro(), spec);
   INFO(name_of(engine) << ", " << world.name << ": " << r.reason << " after " << r.steps_completed
                        << " steps, RMS DCM error " << r.rms_dcm_error << " m");

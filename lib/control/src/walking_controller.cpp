@@ -43,6 +43,7 @@ WalkingController::WalkingController(const model::Model& model, const Controller
       mass_(model.total_mass()),
       data_(model),
       mass_estimate_(mass_),
+      force_filtered_(mass_ * dcm::kGravity),
       integrator_(integral_config(config)),
       pipeline_(config, plan),
       contacts_(config.contact, config.timing) {
@@ -58,7 +59,8 @@ const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& 
   if (qp_) qp_->measure(data_, frames_);
   else id_->measure(data_, frames_);
   const Eigen::Vector3d p_W_com = data_.p_W_com;
-  const Eigen::Vector3d xi_W = p_W_com + b_ * model::com_velocity(model_, data_);
+  const Eigen::Vector3d v_W_com = model::com_velocity(model_, data_);
+  const Eigen::Vector3d xi_W = p_W_com + b_ * v_W_com;
 
   PipelineInput in;
   in.t = t;
@@ -76,13 +78,18 @@ const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& 
     const double dt = last_t_ ? t - *last_t_ : 0.0;
     integrator_.update(xi_W - out.reference.xi_W, dt);
     v_W_cmd += integrator_.vrp_offset(b_);
-    const double measured = (normal_force[0] + normal_force[1]) / dcm::kGravity;
-    if (dt > 0.0 && measured > 0.2 * mass_) {
-      mass_estimate_ += std::min(1.0, dt / config_.qp.weight_filter_time) * (measured - mass_estimate_);
-      mass_estimate_ = std::clamp(mass_estimate_, 0.5 * mass_, 2.0 * mass_);
+    // The feet carry m (g + a_z): both low-passed, the CoM's a_z from its velocity.
+    const double force = normal_force[0] + normal_force[1];
+    if (dt > 0.0 && force > 0.2 * mass_ * dcm::kGravity) {
+      const double s = std::min(1.0, dt / config_.qp.weight_filter_time);
+      force_filtered_ += s * (force - force_filtered_);
+      accel_filtered_ += s * ((v_W_com.z() - last_v_com_z_) / dt - accel_filtered_);
+      const double g_eff = dcm::kGravity + accel_filtered_;
+      if (g_eff > 0.5 * dcm::kGravity) mass_estimate_ = std::clamp(force_filtered_ / g_eff, 0.5 * mass_, 2.0 * mass_);
     }
   }
   last_t_ = t;
+  last_v_com_z_ = v_W_com.z();
   WholeBodyTask task;
   task.F_W = dcm::desired_contact_force(p_W_com, v_W_cmd, mass_estimate_, b_);
   task.heading = heading_at(pipeline_.plan(), out.phase, config_.timing);

@@ -61,7 +61,8 @@ class WalkingController {
   const ReferencePipeline& pipeline() const noexcept { return pipeline_; }
   double mass() const noexcept { return mass_; }
   /// kg, the mass the DCM law's force uses: the model's, or under the QP
-  /// controller the estimate from the measured foot forces.
+  /// controller the estimate from the measured foot forces and the CoM's
+  /// vertical acceleration (docs/equations.md, "Integral DCM tracking").
   double mass_estimate() const noexcept { return mass_estimate_; }
   /// The QP controller's statistics, or nullptr under the inverse-dynamics controller.
   const QpStatistics* qp_statistics() const noexcept { return qp_ ? &qp_->statistics() : nullptr; }
@@ -73,6 +74,9 @@ class WalkingController {
   double mass_;
   model::Data data_;
   double mass_estimate_;
+  double force_filtered_;          ///< N, low-passed total normal force of the feet
+  double accel_filtered_ = 0.0;    ///< m/s^2, low-passed vertical CoM acceleration
+  double last_v_com_z_ = 0.0;      ///< m/s
   dcm::DcmIntegrator integrator_;  ///< zero gains under the inverse-dynamics controller
   std::optional<double> last_t_;
   ReferencePipeline pipeline_;
