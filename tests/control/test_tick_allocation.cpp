@@ -27,13 +27,15 @@ TEST_CASE("the malloc counter sees allocations", "[allocation]") {
 
 TEST_CASE("a walking controller tick allocates nothing", "[allocation]") {
   const control::WholeBodyKind kind = GENERATE(control::WholeBodyKind::InverseDynamics, control::WholeBodyKind::Qp);
-  INFO(control::to_string(kind));
+  const double latency = GENERATE(0.0, 0.02);  // s, the delay the controller predicts through
+  INFO(control::to_string(kind) << ", assumed latency " << latency << " s");
   const test::RobotAssets& robot = test::toro_assets();
   control::GaitSpec gait;
   gait.steps = 4;
   gait.step_width = robot.config.stance.step_width;
   control::ControllerConfig config = test::toro_controller_config(0.5, 0.1, {});
   config.kind = kind;
+  config.assumed_latency = latency;
   const dcm::Footstep left{Eigen::Vector3d(0, 0.5 * gait.step_width, 0), 0.0, dcm::Side::Left};
   const dcm::Footstep right{Eigen::Vector3d(0, -0.5 * gait.step_width, 0), 0.0, dcm::Side::Right};
   const dcm::FootstepPlan plan = control::plan_gait(gait, left, right, 2);

@@ -100,3 +100,20 @@ TEST_CASE("the QP controller's nominal walk: torques within 0.80 of the effort, 
   CHECK(*r.indicators.peak_torque_fraction <= 0.80 + 1e-9);
   CHECK(cop.min_margin >= 0.015);
 }
+
+TEST_CASE("the QP controller told of the delay walks 20 and 40 ms of latency (unknown, 40 ms falls)",
+          "[episode][robust]") {
+  const sim::EngineKind engine = GENERATE(sim::EngineKind::kBullet, sim::EngineKind::kMujoco);
+  const double latency = GENERATE(0.02, 0.04);
+  robot::RobotAssets robot = test::toro();
+  robot.config.controller_latency = latency;  // robot.toml [controller] latency
+  episode::EpisodeSpec spec;
+  spec.engine = engine;
+  spec.controller = control::WholeBodyKind::Qp;
+  spec.sensing.latency = latency;
+  const episode::EpisodeResult r = episode::run_episode(robot, spec);
+  INFO(name_of(engine) << ", " << latency << " s known: " << r.reason << " after " << r.steps_completed
+                       << " steps, max DCM error " << r.max_dcm_error << " m");
+  CHECK(r.outcome == episode::Outcome::Recovered);
+  CHECK(r.steps_completed == 11);
+}

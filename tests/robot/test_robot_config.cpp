@@ -265,6 +265,10 @@ TEST_CASE("robot.toml's [controller] kind and qp table: defaults, values, errors
   CHECK(qp.qp.cop_margin == 0.015);
   CHECK(qp.qp.k_i_z == 1.5);
   CHECK(qp.qp.saturated_cop_margin == 0.005);  // the default, below cop_margin
+  CHECK(toro.controller_latency == 0.0);
+  CHECK(parse_robot_config(toro_toml_with("torso_link = \"torso\"", "latency = 0.02\ntorso_link = \"torso\""), file,
+                           kToro)
+            .controller_latency == 0.02);
 
   SECTION("an unknown controller") {
     const std::string text = toro_toml_with("torso_link = \"torso\"", "kind = \"mpc\"\ntorso_link = \"torso\"");
@@ -286,6 +290,10 @@ TEST_CASE("robot.toml's [controller] kind and qp table: defaults, values, errors
                    toro_toml_with("torso_link = \"torso\"",
                                   "qp = { cop_margin = 0.01, saturated_cop_margin = 0.02 }\ntorso_link = \"torso\"")),
                Contains("controller.qp.saturated_cop_margin: must not exceed cop_margin"));
+  }
+  SECTION("a latency beyond 0.1 s") {
+    CHECK_THAT(parse_error(toro_toml_with("torso_link = \"torso\"", "latency = 0.5\ntorso_link = \"torso\"")),
+               Contains("controller.latency"));
   }
   SECTION("a torque fraction of 0") {
     CHECK_THAT(parse_error(

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "dcmstress/control/angles.hpp"
 #include "dcmstress/dcm/tracking.hpp"
 #include "dcmstress/model/center_of_mass.hpp"
+#include "dcmstress/model/configuration.hpp"
 #include "dcmstress/model/dynamics.hpp"
 #include "dcmstress/model/update.hpp"
 
@@ -14,6 +16,11 @@ namespace {
 
 /// Yaw halfway between two yaws, on the circle.
 double mid_yaw(double a, double b) { return a + 0.5 * wrap_angle(b - a); }
+
+/// Ticks of the predictor's history: the delay at the shortest tick allowed (0.1 ms).
+int history_capacity(const ControllerConfig& config) {
+  return std::max(1, static_cast<int>(std::ceil(config.assumed_latency / 1e-4)) + 1);
+}
 
 dcm::DcmIntegralConfig integral_config(const ControllerConfig& config) {
   dcm::DcmIntegralConfig c;
@@ -46,13 +53,57 @@ WalkingController::WalkingController(const model::Model& model, const Controller
       force_filtered_(mass_ * dcm::kGravity),
       integrator_(integral_config(config)),
       pipeline_(config, plan),
-      contacts_(config.contact, config.timing) {
+      contacts_(config.contact, config.timing),
+      q_predicted_(q_nominal),
+      v_predicted_(Eigen::VectorXd::Zero(model.nv())),
+      v_mid_(Eigen::VectorXd::Zero(model.nv())),
+      history_(Eigen::MatrixXd::Zero(history_capacity(config), model.nv())),
+      history_dt_(Eigen::VectorXd::Zero(history_capacity(config))) {
+  if (!(config.assumed_latency >= 0.0))
+    throw std::invalid_argument("WalkingController: assumed_latency must be >= 0 s");
   if (config.kind == WholeBodyKind::Qp) qp_.emplace(model, config, q_nominal);
   else id_.emplace(model, config, q_nominal);
 }
 
-const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& q_measured,
+                                               const Eigen::VectorXd& v_measured,
                                                const std::array<double, 2>& normal_force) {
+  // A sensing delay the controller is told of: the measured state is that
+  // old, and the torques of the ticks since then already act. The state is
+  // predicted through them, each with the acceleration its tick expected,
+  // newest last (docs/controller.md, "The QP whole-body controller").
+  const double delay = config_.assumed_latency;
+  if (delay > 0.0) {
+    if (last_t_) {  // the acceleration the last tick expected, over the time since
+      history_.row(history_next_) = (qp_ ? qp_->expected_acceleration() : id_->expected_acceleration()).transpose();
+      history_dt_[history_next_] = t - *last_t_;
+      history_next_ = (history_next_ + 1) % static_cast<int>(history_dt_.size());
+      history_size_ = std::min(history_size_ + 1, static_cast<int>(history_dt_.size()));
+    }
+    q_predicted_ = q_measured;
+    v_predicted_ = v_measured;
+    // The newest entries that fit in the delay, oldest first.
+    int count = 0;
+    double covered = 0.0;
+    while (count < history_size_) {
+      const int k =
+          (history_next_ - 1 - count + static_cast<int>(history_dt_.size())) % static_cast<int>(history_dt_.size());
+      if (covered + history_dt_[k] > delay + 1e-9) break;
+      covered += history_dt_[k];
+      ++count;
+    }
+    for (int j = count - 1; j >= 0; --j) {
+      const int k =
+          (history_next_ - 1 - j + static_cast<int>(history_dt_.size())) % static_cast<int>(history_dt_.size());
+      const double dt = history_dt_[k];
+      v_mid_ = v_predicted_;
+      v_mid_.noalias() += (0.5 * dt) * history_.row(k).transpose();
+      model::integrate(model_, q_predicted_, v_mid_, dt, q_predicted_);
+      v_predicted_.noalias() += dt * history_.row(k).transpose();
+    }
+  }
+  const Eigen::VectorXd& q = delay > 0.0 ? q_predicted_ : q_measured;
+  const Eigen::VectorXd& v = delay > 0.0 ? v_predicted_ : v_measured;
   model::update(model_, data_, q, v);
   model::mass_matrix(model_, data_);
   model::nonlinear_effects(model_, data_);

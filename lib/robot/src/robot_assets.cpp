@@ -34,6 +34,7 @@ control::ControllerConfig controller_config(const RobotConfig& config, double t_
   control::ControllerConfig c;
   c.kind = config.controller_kind;
   c.qp = config.qp;
+  c.assumed_latency = config.controller_latency;
   c.timing = dcm::Timing{t_ss, t_ds, config.stance.com_height};
   c.strategy = strategy;
   c.gains = config.controller;

@@ -192,7 +192,7 @@ RobotConfig parse_robot_config(const std::string& toml_text, const std::filesyst
   config.step_limits.max_dy = limits.number("y", 0.0, 1.0, "m", true);
   config.step_limits.min_foot_distance = limits.number("min_foot_distance", 0.0, 2.0, "m");
 
-  StrictTomlTable gains = root.table("controller", {"kind", "qp", "torso_link", "k_xi", "swing_frequency",
+  StrictTomlTable gains = root.table("controller", {"kind", "qp", "latency", "torso_link", "k_xi", "swing_frequency",
                                                     "torso_frequency", "posture_frequency"});
   if (gains.has("kind")) {
     const std::string kind = gains.string("kind");
@@ -201,6 +201,7 @@ RobotConfig parse_robot_config(const std::string& toml_text, const std::filesyst
     config.controller_kind = *parsed;
   }
   if (gains.has("qp")) read_qp_config(gains, config.feet, config.qp);
+  if (gains.has("latency")) config.controller_latency = gains.number("latency", 0.0, 0.1, "s");
   config.torso_link = gains.string("torso_link");
   control::Gains& c = config.controller;
   c.k_xi.setConstant(gains.number("k_xi", 0.0, 20.0, "1/s", true));

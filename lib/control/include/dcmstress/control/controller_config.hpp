@@ -69,6 +69,7 @@ struct QpConfig {
 
 struct ControllerConfig {
   WholeBodyKind kind = WholeBodyKind::InverseDynamics;
+  double assumed_latency = 0.0;  ///< s, the sensing delay the controller predicts the measured state through
   QpConfig qp;
   dcm::Timing timing;  ///< T_SS, T_DS, dz
   Strategy strategy;

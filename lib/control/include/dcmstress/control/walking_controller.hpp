@@ -51,9 +51,10 @@ class WalkingController {
   WalkingController& operator=(const WalkingController&) = delete;
 
   /// One control tick at walk time t (the plan's time; < 0 before the walk):
-  /// q (7 + n), v (6 + n), normal_force of the left and right foot, N.
-  /// Returns the joint torques (n). Allocation-free.
-  const Eigen::VectorXd& tick(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+  /// the measured q (7 + n), v (6 + n), normal_force of the left and right
+  /// foot, N. With config.assumed_latency > 0 the state is predicted through
+  /// it first. Returns the joint torques (n). Allocation-free.
+  const Eigen::VectorXd& tick(double t, const Eigen::VectorXd& q_measured, const Eigen::VectorXd& v_measured,
                               const std::array<double, 2>& normal_force);
 
   const TickLog& log() const noexcept { return log_; }
@@ -85,6 +86,11 @@ class WalkingController {
   std::optional<QpWholeBodyController> qp_;  ///< config.kind == Qp
   MeasuredFrames frames_;
   TickLog log_;
+  Eigen::VectorXd q_predicted_, v_predicted_, v_mid_;  ///< the state through assumed_latency
+  Eigen::MatrixXd history_;     ///< expected accelerations of the last ticks (ring, one row a tick)
+  Eigen::VectorXd history_dt_;  ///< s, the time each row acted
+  int history_next_ = 0;        ///< the row the next tick writes
+  int history_size_ = 0;        ///< rows filled
 };
 
 /// rad, the torso heading of the phase: the stance foot's yaw in single

@@ -65,7 +65,8 @@ struct RobotConfig {
   dcm::StepLimits step_limits;  ///< of the adjusted step, in the stance foot's sole frame
   control::Gains controller;    ///< default gains of the walking controller
   control::WholeBodyKind controller_kind = control::WholeBodyKind::InverseDynamics;  ///< [controller] kind
-  control::QpConfig qp;                                                              ///< [controller.qp]
+  control::QpConfig qp;
+  double controller_latency = 0.0;   ///< s, [controller] latency: the delay the controller assumes ///< [controller.qp]
   std::string torso_link = "torso";  ///< URDF link whose orientation the torso task holds upright
   MeshConfig meshes;                 ///< [paths] and [meshes]
   sim::SimConfig sim;                ///< the simulator's settings: [sim] of robot.toml, foot_links from [feet];
