@@ -19,7 +19,8 @@ double mid_yaw(double a, double b) { return a + 0.5 * wrap_angle(b - a); }
 
 /// Ticks of the predictor's history: the delay at the shortest tick allowed (0.1 ms).
 int history_capacity(const ControllerConfig& config) {
-  return std::max(1, static_cast<int>(std::ceil(config.assumed_latency / 1e-4)) + 1);
+  if (!(config.assumed_latency > 0.0 && config.assumed_latency <= 1.0)) return 1;  // none, or refused below
+  return static_cast<int>(std::ceil(config.assumed_latency / 1e-4)) + 1;
 }
 
 dcm::DcmIntegralConfig integral_config(const ControllerConfig& config) {
@@ -59,51 +60,66 @@ WalkingController::WalkingController(const model::Model& model, const Controller
       v_mid_(Eigen::VectorXd::Zero(model.nv())),
       history_(Eigen::MatrixXd::Zero(history_capacity(config), model.nv())),
       history_dt_(Eigen::VectorXd::Zero(history_capacity(config))) {
-  if (!(config.assumed_latency >= 0.0))
-    throw std::invalid_argument("WalkingController: assumed_latency must be >= 0 s");
+  if (!(config.assumed_latency >= 0.0 && config.assumed_latency <= 1.0))
+    throw std::invalid_argument("WalkingController: assumed_latency must be in [0, 1] s");
   if (config.kind == WholeBodyKind::Qp) qp_.emplace(model, config, q_nominal);
   else id_.emplace(model, config, q_nominal);
+}
+
+// A sensing delay the controller is told of: the measured state is that
+// old, and the torques of the ticks since then already act. The state is
+// predicted through them, each with the acceleration its tick expected
+// (docs/controller.md, "The QP whole-body controller").
+void WalkingController::predict(double t, const Eigen::VectorXd& q_measured, const Eigen::VectorXd& v_measured) {
+  const int capacity = static_cast<int>(history_dt_.size());
+  if (last_t_) {  // the acceleration the last tick expected, over the time since
+    history_.row(history_next_) = (qp_ ? qp_->expected_acceleration() : id_->expected_acceleration()).transpose();
+    history_dt_[history_next_] = t - *last_t_;
+    history_next_ = (history_next_ + 1) % capacity;
+    history_size_ = std::min(history_size_ + 1, capacity);
+  }
+  const auto newest = [&](int j) { return (history_next_ - 1 - j + capacity) % capacity; };  // j = 0: the last
+  int count = 0;  // the newest rows that fit in the delay
+  for (double covered = 0.0; count < history_size_; ++count) {
+    covered += history_dt_[newest(count)];
+    if (covered > config_.assumed_latency + 1e-9) break;
+  }
+  q_predicted_ = q_measured;
+  v_predicted_ = v_measured;
+  for (int j = count - 1; j >= 0; --j) {  // oldest first
+    const int k = newest(j);
+    const double dt = history_dt_[k];
+    v_mid_ = v_predicted_;
+    v_mid_.noalias() += (0.5 * dt) * history_.row(k).transpose();
+    model::integrate(model_, q_predicted_, v_mid_, dt, q_predicted_);
+    v_predicted_.noalias() += dt * history_.row(k).transpose();
+  }
+}
+
+// Integral action on the DCM error and the mass from the measured foot
+// forces (docs/equations.md, "Integral DCM tracking").
+void WalkingController::reject_model_error(double t, const Eigen::Vector3d& dcm_error_W, const Eigen::Vector3d& v_W_com,
+                                           const std::array<double, 2>& normal_force, Eigen::Vector3d& v_W_cmd) {
+  const double dt = last_t_ ? t - *last_t_ : 0.0;
+  integrator_.update(dcm_error_W, dt);
+  v_W_cmd += integrator_.vrp_offset(b_);
+  // The feet carry m (g + a_z): both low-passed, the CoM's a_z from its velocity.
+  const double force = normal_force[0] + normal_force[1];
+  if (!(dt > 0.0) || force <= 0.2 * mass_ * dcm::kGravity) return;
+  const double s = std::min(1.0, dt / config_.qp.weight_filter_time);
+  force_filtered_ += s * (force - force_filtered_);
+  accel_filtered_ += s * ((v_W_com.z() - last_v_com_z_) / dt - accel_filtered_);
+  const double g_eff = dcm::kGravity + accel_filtered_;
+  if (g_eff > 0.5 * dcm::kGravity) mass_estimate_ = std::clamp(force_filtered_ / g_eff, 0.5 * mass_, 2.0 * mass_);
 }
 
 const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& q_measured,
                                                const Eigen::VectorXd& v_measured,
                                                const std::array<double, 2>& normal_force) {
-  // A sensing delay the controller is told of: the measured state is that
-  // old, and the torques of the ticks since then already act. The state is
-  // predicted through them, each with the acceleration its tick expected,
-  // newest last (docs/controller.md, "The QP whole-body controller").
-  const double delay = config_.assumed_latency;
-  if (delay > 0.0) {
-    if (last_t_) {  // the acceleration the last tick expected, over the time since
-      history_.row(history_next_) = (qp_ ? qp_->expected_acceleration() : id_->expected_acceleration()).transpose();
-      history_dt_[history_next_] = t - *last_t_;
-      history_next_ = (history_next_ + 1) % static_cast<int>(history_dt_.size());
-      history_size_ = std::min(history_size_ + 1, static_cast<int>(history_dt_.size()));
-    }
-    q_predicted_ = q_measured;
-    v_predicted_ = v_measured;
-    // The newest entries that fit in the delay, oldest first.
-    int count = 0;
-    double covered = 0.0;
-    while (count < history_size_) {
-      const int k =
-          (history_next_ - 1 - count + static_cast<int>(history_dt_.size())) % static_cast<int>(history_dt_.size());
-      if (covered + history_dt_[k] > delay + 1e-9) break;
-      covered += history_dt_[k];
-      ++count;
-    }
-    for (int j = count - 1; j >= 0; --j) {
-      const int k =
-          (history_next_ - 1 - j + static_cast<int>(history_dt_.size())) % static_cast<int>(history_dt_.size());
-      const double dt = history_dt_[k];
-      v_mid_ = v_predicted_;
-      v_mid_.noalias() += (0.5 * dt) * history_.row(k).transpose();
-      model::integrate(model_, q_predicted_, v_mid_, dt, q_predicted_);
-      v_predicted_.noalias() += dt * history_.row(k).transpose();
-    }
-  }
-  const Eigen::VectorXd& q = delay > 0.0 ? q_predicted_ : q_measured;
-  const Eigen::VectorXd& v = delay > 0.0 ? v_predicted_ : v_measured;
+  const bool delayed = config_.assumed_latency > 0.0;
+  if (delayed) predict(t, q_measured, v_measured);
+  const Eigen::VectorXd& q = delayed ? q_predicted_ : q_measured;
+  const Eigen::VectorXd& v = delayed ? v_predicted_ : v_measured;
   model::update(model_, data_, q, v);
   model::mass_matrix(model_, data_);
   model::nonlinear_effects(model_, data_);
@@ -124,21 +140,7 @@ const Eigen::VectorXd& WalkingController::tick(double t, const Eigen::VectorXd& 
   const PipelineOutput& out = pipeline_.update(in);
 
   Eigen::Vector3d v_W_cmd = dcm::dcm_tracking_vrp(out.reference, xi_W, config_.gains.k_xi, b_);
-  if (qp_) {
-    // Integral action on the DCM error and the weight from the measured foot forces (docs/equations.md).
-    const double dt = last_t_ ? t - *last_t_ : 0.0;
-    integrator_.update(xi_W - out.reference.xi_W, dt);
-    v_W_cmd += integrator_.vrp_offset(b_);
-    // The feet carry m (g + a_z): both low-passed, the CoM's a_z from its velocity.
-    const double force = normal_force[0] + normal_force[1];
-    if (dt > 0.0 && force > 0.2 * mass_ * dcm::kGravity) {
-      const double s = std::min(1.0, dt / config_.qp.weight_filter_time);
-      force_filtered_ += s * (force - force_filtered_);
-      accel_filtered_ += s * ((v_W_com.z() - last_v_com_z_) / dt - accel_filtered_);
-      const double g_eff = dcm::kGravity + accel_filtered_;
-      if (g_eff > 0.5 * dcm::kGravity) mass_estimate_ = std::clamp(force_filtered_ / g_eff, 0.5 * mass_, 2.0 * mass_);
-    }
-  }
+  if (qp_) reject_model_error(t, xi_W - out.reference.xi_W, v_W_com, normal_force, v_W_cmd);
   last_t_ = t;
   last_v_com_z_ = v_W_com.z();
   WholeBodyTask task;

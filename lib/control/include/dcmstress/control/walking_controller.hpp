@@ -69,6 +69,10 @@ class WalkingController {
   const QpStatistics* qp_statistics() const noexcept { return qp_ ? &qp_->statistics() : nullptr; }
 
  private:
+  void predict(double t, const Eigen::VectorXd& q_measured, const Eigen::VectorXd& v_measured);
+  void reject_model_error(double t, const Eigen::Vector3d& dcm_error_W, const Eigen::Vector3d& v_W_com,
+                          const std::array<double, 2>& normal_force, Eigen::Vector3d& v_W_cmd);
+
   const model::Model& model_;
   ControllerConfig config_;
   double b_;
