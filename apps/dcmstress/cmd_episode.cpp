@@ -72,12 +72,7 @@ episode::EpisodeSpec build_spec(const EpisodeOptions& o) {
                        "' is not a strategy (allowed: ankle, ankle+stepping, ankle+stepping-ss)");
     spec.strategy.stepping = *stepping;
   }
-  if (o.controller) {
-    spec.controller = control::whole_body_kind_from_name(*o.controller);
-    if (!spec.controller)
-      throw InputError("--controller: '" + *o.controller +
-                       "' is not a whole-body controller (allowed: inverse-dynamics, qp)");
-  }
+  if (o.controller) spec.controller = episode::parse_controller(*o.controller, "--controller");
   if (o.no_stumble) spec.strategy.stumble_recovery = false;
   if (o.steps) spec.gait.steps = *o.steps;
   if (o.step_length) spec.gait.step_length = *o.step_length;

@@ -20,7 +20,7 @@ struct MaxPushOptions {
   std::string file, out;
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   bool resume = false, force = false, quiet = false, no_shared_prefix = false;
-  std::optional<std::string> engine;
+  std::optional<std::string> engine, controller;
   std::string command_line;  ///< for the manifest
 };
 
@@ -32,6 +32,7 @@ void max_push(const MaxPushOptions& o) {
   request.out = o.out;
   request.threads = o.threads;
   request.engine = o.engine;
+  request.controller = o.controller;
   request.quiet = o.quiet;
   request.shared_prefix = !o.no_shared_prefix;
   request.command_line = o.command_line;
@@ -59,6 +60,9 @@ void add_max_push_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->add_option("-j,--jobs", o->threads, "threads (default: all cores)");
   cmd->add_option("--engine", o->engine, engine_help());
+  cmd->add_option("--controller", o->controller,
+                  "whole-body controller, replacing the file's `controller`: inverse-dynamics | qp (default: the "
+                  "robot.toml's [controller] kind)");
   cmd->add_flag("--resume", o->resume, "continue the searches of this campaign in --out (after a kill or Ctrl-C)");
   cmd->add_flag("--force", o->force, "replace the results in --out");
   cmd->add_flag("-q,--quiet", o->quiet, "no progress on stderr");
@@ -67,7 +71,8 @@ void add_max_push_command(CLI::App& app) {
                 "before their push once per thread (the results are the same)");
   cmd->callback([o] {
     o->command_line = "dcmstress max-push " + o->file + " --out " + o->out + " -j " + std::to_string(o->threads) +
-                      (o->engine ? " --engine " + *o->engine : "") + (o->resume ? " --resume" : "") +
+                      (o->engine ? " --engine " + *o->engine : "") +
+                      (o->controller ? " --controller " + *o->controller : "") + (o->resume ? " --resume" : "") +
                       (o->force ? " --force" : "") + (o->no_shared_prefix ? " --no-shared-prefix" : "");
     max_push(*o);
   });

@@ -21,7 +21,7 @@ namespace {
 struct RunCommandOptions {
   std::string file, out;
   std::optional<unsigned> threads;
-  std::optional<std::string> shard, shard_from_env, engine;
+  std::optional<std::string> shard, shard_from_env, engine, controller;
   bool resume = false, force = false, quiet = false, mpi = false, no_shared_prefix = false;
   std::optional<std::size_t> inject_failure;
   std::string command_line;  ///< for the manifest
@@ -51,6 +51,7 @@ void run(const RunCommandOptions& o) {
   request.out = o.out;
   request.shard = shard_of(o);
   request.engine = o.engine;
+  request.controller = o.controller;
   request.mpi = executor::detect_mpi_launch(o.mpi);
   request.threads = o.threads.value_or(request.mpi.active() ? 1u : std::max(1u, std::thread::hardware_concurrency()));
   request.quiet = o.quiet;
@@ -79,6 +80,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->add_option("-j,--jobs", o->threads, "threads (default: all cores; under MPI: 1 per rank)");
   cmd->add_option("--engine", o->engine, engine_help());
+  cmd->add_option("--controller", o->controller,
+                  "whole-body controller, replacing the file's `controller`: inverse-dynamics | qp (default: the "
+                  "robot.toml's [controller] kind)");
   cmd->add_option("--shard", o->shard, "run only shard K of N (K in 0..N-1): the episodes whose index is K mod N");
   cmd->add_option(
       "--shard-from-env", o->shard_from_env,
@@ -96,8 +100,8 @@ void add_run_command(CLI::App& app) {
   cmd->callback([o] {
     o->command_line =
         "dcmstress run " + o->file + " --out " + o->out + (o->threads ? " -j " + std::to_string(*o->threads) : "") +
-        (o->engine ? " --engine " + *o->engine : "") + (o->mpi ? " --mpi" : "") +
-        (o->shard ? " --shard " + *o->shard : "") +
+        (o->engine ? " --engine " + *o->engine : "") + (o->controller ? " --controller " + *o->controller : "") +
+        (o->mpi ? " --mpi" : "") + (o->shard ? " --shard " + *o->shard : "") +
         (o->shard_from_env ? " --shard-from-env " + *o->shard_from_env : "") + (o->resume ? " --resume" : "") +
         (o->force ? " --force" : "") + (o->no_shared_prefix ? " --no-shared-prefix" : "");
     run(*o);

@@ -30,6 +30,7 @@ dcmstress_cli_test(test_campaign_cli_run SOURCES test_cli_run.cpp)
 dcmstress_cli_test(test_campaign_cli_reliability SOURCES test_cli_reliability.cpp)
 # The reduced model (--engine lip) through the CLI.
 dcmstress_cli_test(test_campaign_cli_lip SOURCES test_cli_lip.cpp)
+dcmstress_cli_test(test_campaign_cli_controller SOURCES test_cli_controller.cpp)
 # Pushes given in delta_v against impulses, and folders from before the push units, through the CLI.
 dcmstress_cli_test(test_campaign_cli_push_units SOURCES test_cli_push_units.cpp)
 # Gait parameters and walk-only campaigns through the CLI.

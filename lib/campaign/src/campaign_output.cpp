@@ -15,6 +15,7 @@
 #include "dcmstress/campaign/rate_plot.hpp"
 #include "dcmstress/campaign/recovery_table.hpp"
 #include "dcmstress/control/strategy.hpp"
+#include "dcmstress/control/whole_body_kind.hpp"
 #include "dcmstress/episode/episode_output.hpp"
 #include "dcmstress/episode/episode_toml.hpp"
 #include "dcmstress/executor/line_journal.hpp"
@@ -107,6 +108,7 @@ nlohmann::json legacy_campaign_json(const CampaignSpec& spec) {
   nlohmann::json j;
   j["robot"] = b.robot.string();
   j["engine"] = sim::engine_name(b.engine);
+  if (b.controller) j["controller"] = control::to_string(*b.controller);  // only when the campaign sets one
   for (const control::Strategy& s : spec.strategies) j["strategies"].push_back(control::strategy_name(s));
   for (const Comparison& c : spec.compare)
     j["compare"].push_back(
@@ -258,6 +260,7 @@ void write_manifest(const fs::path& out, const CampaignSpec& spec, const RunInfo
             {"episodes_run_now", info.report.ran},
             {"interrupted", info.interrupted},
             {"shared_prefix", info.shared_prefix}});
+  if (spec.base.controller) j["controller"] = control::to_string(*spec.base.controller);
   io::write_file_atomically(out / "manifest.json", j.dump(2) + "\n");
 }
 

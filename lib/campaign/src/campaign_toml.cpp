@@ -286,9 +286,9 @@ std::vector<Comparison> read_comparisons(io::StrictTomlTable& root, const std::v
 CampaignSpec read_campaign_document(const toml::table& document, const std::filesystem::path& file,
                                     CampaignCommand command, const CampaignExtras& extras) {
   io::StrictTomlTable root(document, file, "",
-                           {"robot", "engine", "strategies", "compare", "seed", "samples", "stand_time", "gait", "push",
-                            "swing_disturbance", "termination", "table", "max_push", "ground", "obstacle", "model",
-                            "sensing"});
+                           {"robot", "engine", "controller", "strategies", "compare", "seed", "samples", "stand_time",
+                            "gait", "push", "swing_disturbance", "termination", "table", "max_push", "ground",
+                            "obstacle", "model", "sensing"});
   const bool max_push = command == CampaignCommand::MaxPush;
   if (!max_push && root.has("max_push"))
     root.error(
@@ -299,6 +299,8 @@ CampaignSpec read_campaign_document(const toml::table& document, const std::file
   episode::EpisodeSpec& base = spec.base;
   if (root.has("robot")) base.robot = root.string("robot");
   if (root.has("engine")) base.engine = episode::parse_engine(root.string("engine"), root.where("engine"));
+  if (root.has("controller"))
+    base.controller = episode::parse_controller(root.string("controller"), root.where("controller"));
   for (const std::string& name : root.strings("strategies", 1)) {
     const auto strategy = control::strategy_from_name(name);
     if (!strategy)

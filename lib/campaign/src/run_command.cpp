@@ -37,6 +37,7 @@ class CampaignRun final : public executor::MpiRunSteps {
   void load() override {
     spec_.emplace(load_campaign_spec(request_.campaign_file));
     if (request_.engine) spec_->base.engine = episode::parse_engine(*request_.engine, "--engine");
+    if (request_.controller) spec_->base.controller = episode::parse_controller(*request_.controller, "--controller");
     robot_.emplace(robot::load_robot_assets(spec_->base.robot));
     spec_->push_scale = push_scale(*robot_);
     info_.shared_prefix = request_.shared_prefix && sim::simulates_whole_body(spec_->base.engine);

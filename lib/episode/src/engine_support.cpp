@@ -72,6 +72,10 @@ void check_engine_support(const EpisodeSpec& spec, const std::string& where) {
                      " engine moves the swing sole by the force and cannot represent "
                      "a point of application on the foot (allowed: no point, the sole centre)");
   }
+  if (spec.controller)
+    throw InputError(prefix + "controller: the " + engine +
+                     " engine has no whole-body controller: it is driven by the reference layer (allowed: no "
+                     "controller, or a whole-body engine: bullet, mujoco)");
   refuse_world_keys(spec, prefix, engine);
 }
 

@@ -48,6 +48,13 @@ sim::EngineKind parse_engine(const std::string& name, const std::string& where) 
   return *engine;
 }
 
+control::WholeBodyKind parse_controller(const std::string& name, const std::string& where) {
+  const auto kind = control::whole_body_kind_from_name(name);
+  if (!kind)
+    throw InputError(where + ": '" + name + "' is not a whole-body controller (allowed: inverse-dynamics, qp)");
+  return *kind;
+}
+
 EpisodeSpec parse_episode_spec(const std::string& toml_text, const std::filesystem::path& file) {
   const toml::table document = io::parse_toml(toml_text, file);
   StrictTomlTable root(document, file, "",
@@ -56,12 +63,7 @@ EpisodeSpec parse_episode_spec(const std::string& toml_text, const std::filesyst
   EpisodeSpec spec;
   if (root.has("robot")) spec.robot = root.string("robot");
   if (root.has("engine")) spec.engine = parse_engine(root.string("engine"), root.where("engine"));
-  if (root.has("controller")) {
-    const std::string name = root.string("controller");
-    spec.controller = control::whole_body_kind_from_name(name);
-    if (!spec.controller)
-      root.error("controller", "'" + name + "' is not a whole-body controller (allowed: inverse-dynamics, qp)");
-  }
+  if (root.has("controller")) spec.controller = parse_controller(root.string("controller"), root.where("controller"));
   if (root.has("strategy")) {
     const std::string name = root.string("strategy");
     const auto stepping = control::stepping_from_name(name);

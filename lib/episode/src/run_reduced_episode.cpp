@@ -109,7 +109,7 @@ EpisodeResult run_reduced_episode(const robot::RobotAssets& robot, const Episode
   state.feet.resize(2);
   if (observer) observer->on_start(timeline);
   EpisodeResult result;
-  result.controller = spec.controller.value_or(robot.config.controller_kind);  // configured; the pendulum has none
+  result.controller = robot.config.controller_kind;  // configured; the pendulum has none
   std::optional<dcm::Phase> last_phase;
   try {
     for (;;) {

@@ -63,6 +63,8 @@ MethodRun run_curve_searches(const MaxPushRequest& request, const MaxPushSpec& s
 void max_push_command(const MaxPushRequest& request, std::ostream& out) {
   MaxPushSpec spec = load_max_push_spec(request.campaign_file);
   if (request.engine) spec.campaign.base.engine = episode::parse_engine(*request.engine, "--engine");
+  if (request.controller)
+    spec.campaign.base.controller = episode::parse_controller(*request.controller, "--controller");
   const robot::RobotAssets robot = robot::load_robot_assets(spec.campaign.base.robot);
   set_robot_scale(spec, robot);
   validate_max_push(spec, robot, request.campaign_file.string());

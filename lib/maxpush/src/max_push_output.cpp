@@ -8,6 +8,7 @@
 #include "dcmstress/campaign/campaign_plan.hpp"
 #include "dcmstress/campaign/push_columns.hpp"
 #include "dcmstress/control/strategy.hpp"
+#include "dcmstress/control/whole_body_kind.hpp"
 #include "dcmstress/executor/manifest.hpp"
 #include "dcmstress/io/csv_fields.hpp"
 #include "dcmstress/io/svg_polar_plot.hpp"
@@ -218,6 +219,7 @@ void write_max_push_manifest(const fs::path& out, const MaxPushSpec& spec, const
             {"episodes_run_now", info.episodes_run},
             {"interrupted", info.interrupted},
             {"shared_prefix", info.shared_prefix}});
+  if (spec.campaign.base.controller) j["controller"] = control::to_string(*spec.campaign.base.controller);
   io::write_file_atomically(out / "manifest.json", j.dump(2) + "\n");
 }
 

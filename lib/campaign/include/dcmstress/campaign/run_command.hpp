@@ -26,6 +26,7 @@ struct RunRequest {
   executor::Shard shard;
   executor::ExistingResults existing = executor::ExistingResults::Refuse;
   std::optional<std::string> engine;          ///< --engine: replaces the campaign file's engine
+  std::optional<std::string> controller;      ///< --controller: replaces the campaign file's controller
   executor::MpiLaunch mpi;                    ///< run as a rank of an MPI job when active()
   bool quiet = false;                         ///< no progress on stderr
   std::optional<std::size_t> inject_failure;  ///< test hook: this episode throws instead of running

@@ -31,4 +31,8 @@ dcm::Support parse_support(const std::string& name, const std::string& where);
 /// naming `where` and the engines this build has otherwise.
 sim::EngineKind parse_engine(const std::string& name, const std::string& where);
 
+/// The whole-body controller of a name (`inverse-dynamics`, `qp`).
+/// @throws InputError "where: 'name' is not a whole-body controller (allowed: ...)".
+control::WholeBodyKind parse_controller(const std::string& name, const std::string& where);
+
 }  // namespace dcmstress::episode

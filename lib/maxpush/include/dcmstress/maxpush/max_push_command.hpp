@@ -20,10 +20,11 @@ struct MaxPushRequest {
   std::filesystem::path out;
   unsigned threads = 1;
   executor::ExistingResults existing = executor::ExistingResults::Refuse;
-  std::optional<std::string> engine;  ///< --engine: replaces the campaign file's engine
-  bool quiet = false;                 ///< no progress on stderr
-  bool shared_prefix = true;          ///< branch trials from shared prefixes (trial_runner.hpp)
-  std::string command_line;           ///< for the manifest
+  std::optional<std::string> engine;      ///< --engine: replaces the campaign file's engine
+  std::optional<std::string> controller;  ///< --controller: replaces the campaign file's controller
+  bool quiet = false;                     ///< no progress on stderr
+  bool shared_prefix = true;              ///< branch trials from shared prefixes (trial_runner.hpp)
+  std::string command_line;               ///< for the manifest
 };
 
 /// Runs the request and prints the tables and where the results are to `report`.
