@@ -35,7 +35,8 @@ TEST_CASE("a campaign's controller: recorded, the same by key and by flag, refus
   CHECK(resume.status == 2);
 }
 
-TEST_CASE("a campaign's controller that is none: exit 2 naming the line, nothing written", "[cli][campaign][controller]") {
+TEST_CASE("a campaign's controller that is none: exit 2 naming the line, nothing written",
+          "[cli][campaign][controller]") {
   const std::string bad = write_file("small-bad.toml", "controller = \"mpc\"\n" + kCampaign);
   const fs::path out = scratch_dir() / "bad";
   const auto r = run_cli("run " + shell_quote(bad) + " --out " + shell_quote(out) + " -q");
@@ -43,8 +44,8 @@ TEST_CASE("a campaign's controller that is none: exit 2 naming the line, nothing
   CHECK_THAT(r.err, Contains("small-bad.toml:1") && Contains("controller: 'mpc' is not a whole-body controller") &&
                         Contains("allowed: inverse-dynamics, qp"));
   CHECK_FALSE(fs::exists(out));
-  const auto flag = run_cli("run " + shell_quote(write_file("small.toml", kCampaign)) + " --out " +
-                            shell_quote(out) + " -q --controller mpc");
+  const auto flag = run_cli("run " + shell_quote(write_file("small.toml", kCampaign)) + " --out " + shell_quote(out) +
+                            " -q --controller mpc");
   CHECK(flag.status == 2);
   CHECK_THAT(flag.err, Contains("--controller: 'mpc' is not a whole-body controller"));
   CHECK_FALSE(fs::exists(out));
