@@ -43,9 +43,7 @@ QpWholeBodyController::QpWholeBodyController(const model::Model& model, const Co
       C_tau_(Eigen::MatrixXd::Zero(model.n_joints(), kVariables)),
       tau0_(Eigen::VectorXd::Zero(model.n_joints())),
       vdot_(Eigen::VectorXd::Zero(model.nv())),
-      tau_(Eigen::VectorXd::Zero(model.n_joints())),
-      lower_tau_(model.n_joints()),
-      upper_tau_(model.n_joints()) {
+      tau_(Eigen::VectorXd::Zero(model.n_joints())) {
   const QpConfig& c = config.qp;
   if (!(c.torque_fraction > 0.0) || !(c.saturated_cop_margin >= 0.0) || !(c.cop_margin >= c.saturated_cop_margin) ||
       !(c.saturation_force >= 0.0) || !(c.min_normal_force >= 0.0) || !(c.stance_damping >= 0.0))
@@ -113,10 +111,8 @@ void QpWholeBodyController::build(const model::Data& data, const Eigen::VectorXd
   tau0_.noalias() = data.M.bottomRows(n) * u;
   tau0_ += data.h.tail(n);
   P.C.middleRows(torque_first_, n) = C_tau_;
-  lower_tau_ = -config_.torque_fraction * effort_ - tau0_;
-  upper_tau_ = config_.torque_fraction * effort_ - tau0_;
-  P.lower.segment(torque_first_, n) = lower_tau_;
-  P.upper.segment(torque_first_, n) = upper_tau_;
+  P.lower.segment(torque_first_, n) = -config_.torque_fraction * effort_ - tau0_;
+  P.upper.segment(torque_first_, n) = config_.torque_fraction * effort_ - tau0_;
 
   // Contact wrench cones, in each sole frame: a row (a_f, a_t) on [f_sole; tau_sole] is (R a_f, R a_t) on w_W.
   const double F_z = std::max(task.F_W.z(), 0.0);

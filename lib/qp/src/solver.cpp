@@ -22,8 +22,6 @@ void rotate_columns(Eigen::MatrixXd& M, int a, int b, double c, double s) noexce
   M.applyOnTheRight(a, b, Eigen::JacobiRotation<double>(c, -s));
 }
 
-bool all_finite(const Eigen::MatrixXd& M) noexcept { return M.allFinite(); }
-
 }  // namespace
 
 std::string_view to_string(Status status) noexcept {
@@ -166,7 +164,7 @@ const Solution& Solver::solve(const Problem& p) {
   u_.setZero();
   is_active_.setZero();
 
-  if (!all_finite(p.H) || !p.g.allFinite() || !all_finite(p.A_eq) || !p.b_eq.allFinite() || !all_finite(p.C) ||
+  if (!p.H.allFinite() || !p.g.allFinite() || !p.A_eq.allFinite() || !p.b_eq.allFinite() || !p.C.allFinite() ||
       p.lower.hasNaN() || p.upper.hasNaN()) {
     sol_.status = Status::InvalidInput;
     return sol_;

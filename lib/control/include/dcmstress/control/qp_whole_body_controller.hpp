@@ -105,7 +105,6 @@ class QpWholeBodyController {
   Eigen::VectorXd tau0_;   ///< N m, tau at x = 0 (size n)
   Eigen::VectorXd vdot_;   ///< (size 6 + n)
   Eigen::VectorXd tau_;    ///< N m (size n)
-  Eigen::VectorXd lower_tau_, upper_tau_;
   WrenchDistribution wrenches_;
   QpStatistics stats_;
 };
